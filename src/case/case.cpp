@@ -189,6 +189,108 @@ FluidRegionSpec parse_region(const Table& t, const std::string& label) {
   return r;
 }
 
+// [inlet] and [outlet]: open boundaries normal to x, with their buffers inside the domain.
+void parse_open_boundaries(const Table& root, Case& c) {
+  const auto in = root.table("inlet");
+  const auto out = root.table("outlet");
+  if ((in || out) && !c.has_fluid) {
+    (in ? *in : *out).fail("x", "an open boundary needs a [fluid]");
+  }
+  const double dx = c.fluid.dx;
+  const double support = 2.0 * c.fluid.h();
+  auto common = [&](const Table& t, double& x, double& y0, double& y1, int& layers) {
+    x = t.number("x", "x of the boundary plane, m");
+    y0 = t.number("y_min", "lower end of the opening, m");
+    y1 = t.number("y_max", "upper end of the opening, m");
+    if (y1 <= y0) t.fail("y_max", fmt::format("must exceed y_min = {} m", y0));
+    if (y0 < c.domain.y_min || y1 > c.domain.y_max) {
+      t.fail("y_min", fmt::format("the opening [{}, {}] m leaves the domain's y range [{}, {}] m",
+                                  y0, y1, c.domain.y_min, c.domain.y_max));
+    }
+    const auto n = t.integer_or("layers", 4, "particle columns in the buffer");
+    // The buffer must fill the support of the fluid particles next to the plane.
+    if (static_cast<double>(n) * dx < support - 1e-12 * dx) {
+      t.fail("layers",
+             fmt::format("{} columns of dx = {} m are thinner than the kernel support "
+                         "2h = {} m; use at least {}",
+                         n, dx, support, static_cast<int>(std::ceil(support / dx - 1e-9))));
+    }
+    layers = static_cast<int>(n);
+    if (c.domain.periodic_x) t.fail("x", "an open boundary in x needs a domain not periodic in x");
+  };
+  if (in) {
+    InletSpec s;
+    common(*in, s.x, s.y_min, s.y_max, s.layers);
+    // One column of room beyond the buffer: particles are removed at the end of a step and
+    // must still be inside the grid when they are binned during it.
+    const double in_end = s.x - (s.layers + 1) * dx;
+    if (in_end < c.domain.x_min - 1e-9 * dx) {
+      in->fail("x", fmt::format("the buffer [{}, {}] m with one column of room needs "
+                                "domain.x_min <= {} m; it is {} m",
+                                s.x - s.layers * dx, s.x, in_end, c.domain.x_min));
+    }
+    s.profile = in->choice("profile", "parabolic", {"parabolic", "uniform"},
+                           "inflow profile: parabolic (35) or uniform") == "parabolic"
+                    ? InletProfile::parabolic
+                    : InletProfile::uniform;
+    s.mean_velocity = in->positive("mean_velocity", "mean inflow velocity U-bar, m/s");
+    s.ramp_time = in->non_negative_or("ramp_time", 0.0, "start-up ramp T of (36), s; 0 = none");
+    const double peak =
+        s.profile == InletProfile::parabolic ? 1.5 * s.mean_velocity : s.mean_velocity;
+    // Weak compressibility holds the density error near Ma^2 (Monaghan 1994): c0 >= 10 u_max.
+    if (c.fluid.c0 < 10.0 * peak) {
+      in->fail("mean_velocity",
+               fmt::format("the peak inflow {:.4g} m/s needs fluid.c0 >= 10 x {:.4g} = {:.4g} m/s "
+                           "for a density error below 1 %; fluid.c0 is {:.4g} m/s",
+                           peak, peak, 10.0 * peak, c.fluid.c0));
+    }
+    c.inlet = s;
+  }
+  if (out) {
+    OutletSpec s;
+    common(*out, s.x, s.y_min, s.y_max, s.layers);
+    const double out_end = s.x + (s.layers + 1) * dx;
+    if (out_end > c.domain.x_max + 1e-9 * dx) {
+      out->fail("x", fmt::format("the buffer [{}, {}] m with one column of room needs "
+                                 "domain.x_max >= {} m; it is {} m",
+                                 s.x, s.x + s.layers * dx, out_end, c.domain.x_max));
+    }
+    if (c.inlet && s.x <= c.inlet->x)
+      out->fail("x", fmt::format("must lie downstream of inlet.x = {} m", c.inlet->x));
+    s.pressure = out->number_or("pressure", 0.0, "outlet pressure, Pa");
+    c.outlet = s;
+  }
+  if (c.inlet || c.outlet) {
+    const auto a = root.table("analysis");
+    c.flux_t_from = 0.5 * c.time.t_end;
+    if (a && a->has("flux_t_from")) {
+      c.flux_t_from = a->non_negative_or("flux_t_from", 0.0, "start of the mass-flux average, s");
+      if (c.flux_t_from >= c.time.t_end) a->fail("flux_t_from", "must lie before time.t_end");
+    }
+  }
+}
+
+// [[force]]: forces of the fluid on groups of bodies, as probes.csv time series.
+void parse_forces(const Table& root, Case& c) {
+  for (const auto& f : root.tables("force")) {
+    ForceSpec s;
+    s.name = f.string("name", "column prefix in probes.csv, e.g. obstacle");
+    s.bodies = f.strings("bodies", "structure bodies whose segment forces are summed");
+    if (s.bodies.empty()) f.fail("bodies", "name at least one body");
+    for (const auto& b : s.bodies) {
+      bool known = false;
+      if (c.structure) {
+        for (const auto& sb : c.structure->bodies) known = known || (sb.name == b && sb.wetted);
+      }
+      if (!known) f.fail("bodies", fmt::format("'{}' is not a wetted [[structure.body]]", b));
+    }
+    for (const auto& q : c.forces) {
+      if (q.name == s.name) f.fail("name", fmt::format("force name '{}' is used twice", s.name));
+    }
+    c.forces.push_back(s);
+  }
+}
+
 }  // namespace
 
 Case load_case(const CaseDocument& doc) {
@@ -270,6 +372,8 @@ Case load_case(const CaseDocument& doc) {
     }
     c.probes.push_back(s);
   }
+  parse_open_boundaries(root, c);
+  parse_forces(root, c);
   if (const auto analysis = root.table("analysis")) {
     if (const auto tg = analysis->table("taylor_green")) {
       TaylorGreenAnalysisSpec s;

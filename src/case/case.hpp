@@ -136,6 +136,33 @@ struct MomentsAnalysisSpec {
   std::optional<std::array<double, 2>> point;
 };
 
+// Velocity inlet (section 7.3): a buffer of `layers` particle columns on [x - layers dx, x)
+// whose particles move with the prescribed velocity (35), ramped by (36), and join the fluid
+// when they cross x. Flow enters in +x.
+enum class InletProfile { uniform, parabolic };
+struct InletSpec {
+  double x = 0.0, y_min = 0.0, y_max = 0.0;  // m
+  int layers = 4;
+  InletProfile profile = InletProfile::parabolic;
+  double mean_velocity = 0.0;  // U-bar, m/s
+  double ramp_time = 0.0;      // s: (1 - cos(pi t / T)) / 2 for t < T; 0 = no ramp
+};
+
+// Pressure outlet: fluid that crosses x enters a buffer of `layers` columns held at the
+// prescribed pressure, moving on under the momentum equation (7), and removed at its far end.
+struct OutletSpec {
+  double x = 0.0, y_min = 0.0, y_max = 0.0;  // m
+  int layers = 4;
+  double pressure = 0.0;  // Pa
+};
+
+// A force time series: the fluid's force on the named bodies, summed over their segments
+// (probes.csv columns NAME.fx, NAME.fy, N per m of depth).
+struct ForceSpec {
+  std::string name;
+  std::vector<std::string> bodies;
+};
+
 struct Case {
   std::string file;
   std::string name;
@@ -149,6 +176,10 @@ struct Case {
   OutputSpec output;
   std::vector<FluidRegionSpec> regions;
   std::vector<ProbeSpec> probes;
+  std::vector<ForceSpec> forces;
+  std::optional<InletSpec> inlet;
+  std::optional<OutletSpec> outlet;
+  double flux_t_from = 0.0;  // s: inflow_rate and outflow_rate average from here to the end
   std::optional<TaylorGreenAnalysisSpec> taylor_green;
   std::optional<StillWaterAnalysisSpec> still_water;
   std::optional<PoiseuilleAnalysisSpec> poiseuille;

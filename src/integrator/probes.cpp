@@ -23,6 +23,9 @@ ProbeRecorder::ProbeRecorder(const Case& c, std::filesystem::path out_dir)
       for (const char* q : {"ux", "uy"}) columns_.push_back(p.name + "." + q);
     }
   }
+  for (const auto& f : c.forces) {
+    for (const char* q : {"fx", "fy"}) columns_.push_back(f.name + "." + q);
+  }
   if (c.moments && c.moments->point) {
     for (const char* q : {"M0", "M1_z", "M0p_z", "M1p_zz"})
       columns_.push_back(std::string("moments.") + q);
@@ -95,7 +98,28 @@ void ProbeRecorder::sample(const Simulation& sim) {
                                        s.m.data(), s.rho.data());
     rows_.insert(rows_.end(), v.begin(), v.end());
   }
+  sample_forces(sim);
   sample_moments(sim);
+}
+
+// The fluid's force on each [[force]] group: the sum of its bodies' segment forces (26)-(27).
+void ProbeRecorder::sample_forces(const Simulation& sim) {
+  const auto& c = sim.scene_case();
+  if (c.forces.empty()) return;
+  const auto& segs = sim.structure()->segments();
+  const auto& fx = sim.segment_force_x();
+  const auto& fy = sim.segment_force_y();
+  for (const auto& f : c.forces) {
+    std::vector<bool> in_group(static_cast<std::size_t>(sim.structure()->num_bodies()), false);
+    for (const auto& b : f.bodies) in_group[sim.structure()->body_index(b)] = true;
+    double sx = 0.0, sy = 0.0;
+    for (std::size_t k = 0; k < segs.size() && k < fx.size(); ++k) {
+      if (!in_group[segs[k].body]) continue;
+      sx += fx[k];
+      sy += fy[k];
+    }
+    rows_.insert(rows_.end(), {sx, sy});
+  }
 }
 
 void ProbeRecorder::sample_moments(const Simulation& sim) {

@@ -28,6 +28,7 @@ class ProbeRecorder {
  private:
   const Case& case_;
   void sample_moments(const Simulation& sim);
+  void sample_forces(const Simulation& sim);
   std::vector<ProbeSpec> probes_;
   std::vector<std::string> columns_;
   std::vector<double> rows_;  // row-major, columns_.size() per row

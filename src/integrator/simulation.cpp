@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "analysis/channel_flows.hpp"
 #include "boundary/line_of_sight.hpp"
@@ -68,6 +69,8 @@ Simulation::Simulation(Case c) : case_(std::move(c)), model_(sph::make_fluid_mod
                                 case_.file, 2.0 * case_.fluid.h(), e.what()));
   }
   s_ = sph::make_initial_state(case_);
+  open_ = boundary::OpenBoundaries(case_, model_);
+  open_.initialise(s_);
   setup_walls();
 }
 
@@ -231,6 +234,7 @@ void Simulation::initialise() {
   update_pressure_and_limits();
   dt_next_ = stable_dt();
   evaluate_rates(0.0);
+  if (open_.active()) open_.impose_rates(s_);
   update_pressure_and_limits();
   dt_next_ = stable_dt();
   kinetic_energy_0_ = kinetic_energy();
@@ -275,6 +279,7 @@ void Simulation::step() {
                            has_walls_ ? &walls_ : nullptr);
       s_.rho.swap(rhoe_);
     }
+    if (open_.active()) open_.update(s_, t_);
     update_pressure_and_limits();
   }
   dt_next_ = stable_dt();
@@ -299,6 +304,7 @@ void Simulation::advance_fluid(double dt) {
     s_.y[i] = y;
   }
   evaluate_rates(dt);
+  if (open_.active()) open_.impose_rates(s_);
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
     s_.vx[i] += half * s_.ax[i];
@@ -381,6 +387,14 @@ void Simulation::save_checkpoint(const fs::path& file) const {
         *this, [&](const char* name, const auto& v) { f.write(name, v); },
         [&](const char* name, double v) { f.write_attribute(name, v); });
     if (structure_) f.write("structure_state", structure_->state());
+    if (open_.active()) {
+      std::vector<std::int64_t> zone(s_.size());
+      for (std::size_t i = 0; i < zone.size(); ++i) zone[i] = static_cast<std::int64_t>(s_.zone[i]);
+      f.write("zone", zone);
+      const auto& oc = open_.counters();
+      f.write("open_boundary_mass", std::vector<double>{oc.mass_in, oc.mass_out, oc.mass_lost});
+      f.write_attribute("open_boundary_next_id", oc.next_id);
+    }
     f.write_attribute("step", step_);
     f.write_attribute("case_name", case_.name);
     f.write_attribute("case_text", case_.canonical_text);
@@ -412,6 +426,21 @@ void Simulation::load_checkpoint(const fs::path& file) {
       },
       [&](const char* key, double& v) { v = f.read_attribute_double(key); });
   s_.n_owned = s_.x.size();
+  s_.zone.assign(s_.size(), sph::Zone::fluid);
+  if (open_.active()) {
+    const auto zone = f.read_int64("zone");
+    const auto mass = f.read_doubles("open_boundary_mass");
+    if (zone.size() != s_.size() || mass.size() != 3) {
+      throw CaseError(fmt::format("--restart: {} holds no open-boundary state that fits {}",
+                                  file.string(), case_.file));
+    }
+    for (std::size_t i = 0; i < zone.size(); ++i) s_.zone[i] = static_cast<sph::Zone>(zone[i]);
+    auto& oc = open_.counters();
+    oc.mass_in = mass[0];
+    oc.mass_out = mass[1];
+    oc.mass_lost = mass[2];
+    oc.next_id = f.read_attribute_int("open_boundary_next_id");
+  }
   step_ = f.read_attribute_int("step");
   if (structure_) {
     try {
@@ -473,6 +502,18 @@ double Simulation::poiseuille_error() const {
 }
 
 void Simulation::add_analysis(io::Summary& s) const {
+  if (open_.active()) {
+    // Mass through each plane per unit time and depth, averaged from analysis.flux_t_from.
+    const double span = t_ - case_.flux_t_from;
+    const auto& oc = open_.counters();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    s.set("inflow_rate", span > 0.0 ? oc.mass_in / span : nan);    // kg/(s m)
+    s.set("outflow_rate", span > 0.0 ? oc.mass_out / span : nan);  // kg/(s m)
+    s.set("backflow_mass", oc.mass_lost);                          // kg/m, whole run
+    std::int64_t buffer = 0;
+    for (const auto z : s_.zone) buffer += z != sph::Zone::fluid;
+    s.set("buffer_particles", buffer);
+  }
   if (case_.poiseuille) {
     s.set("velocity_l2_error_transient", poiseuille_transient_error_);
     s.set("t_transient", poiseuille_transient_t_);
@@ -546,6 +587,8 @@ io::Summary Simulation::run(const RunOptions& opt) {
   };
 
   io::FieldWriter fields(out);
+  const std::vector<double>* walls_fx = has_walls_ ? &ghost_ws_.seg_fx : nullptr;
+  const std::vector<double>* walls_fy = has_walls_ ? &ghost_ws_.seg_fy : nullptr;
   ProbeRecorder probes(case_, out);
   const auto& o = case_.output;
   try {
@@ -559,12 +602,13 @@ io::Summary Simulation::run(const RunOptions& opt) {
       }
     } else {
       initialise();
-      fields.write(s_, structure(), t_, step_);
+      fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
       probes.sample(*this);
       next_fields_t_ = o.fields_every;
       next_probes_t_ = o.probes_every;
       next_checkpoint_t_ = o.checkpoint_every;
     }
+    fields.remove_frames_after_last();  // of an earlier run into the same folder
     const bool tty = opt.progress && isatty(STDERR_FILENO);
     auto last_report = std::chrono::steady_clock::now();
     const auto loop0 = last_report;
@@ -579,7 +623,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
       }
       bool wrote_fields = false;
       if (due(o.fields_every, next_fields_t_)) {
-        fields.write(s_, structure(), t_, step_);
+        fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
         while (next_fields_t_ <= t_ * (1.0 + 1e-12)) next_fields_t_ += o.fields_every;
         wrote_fields = true;
       }
@@ -616,7 +660,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
     }
     if (tty) std::fprintf(stderr, "\n");
     if (fields.times().empty() || fields.times().back() < t_)
-      fields.write(s_, structure(), t_, step_);
+      fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
     if (probes.rows().empty() || probes.last_time() < t_) probes.sample(*this);
     probes.write();
     frame_times_ = fields.times();

@@ -17,6 +17,7 @@
 
 #include "boundary/ghost_pass.hpp"
 #include "boundary/mirror_pass.hpp"
+#include "boundary/open_boundary.hpp"
 #include "boundary/wall_segments.hpp"
 #include "case/case.hpp"
 #include "fem/structure.hpp"
@@ -61,6 +62,7 @@ class Simulation {
   [[nodiscard]] const std::vector<double>& segment_force_x() const { return ghost_ws_.seg_fx; }
   [[nodiscard]] const std::vector<double>& segment_force_y() const { return ghost_ws_.seg_fy; }
   [[nodiscard]] const boundary::GhostWorkspace& ghost_workspace() const { return ghost_ws_; }
+  [[nodiscard]] const boundary::OpenBoundaries& open_boundaries() const { return open_; }
   // Handle of the structure point probe of case probe k (-1 for a fluid probe).
   [[nodiscard]] int structure_probe(std::size_t k) const { return structure_probes_[k]; }
 
@@ -99,6 +101,7 @@ class Simulation {
   bool walls_move_ = false;
   bool mirror_walls_ = false;  // boundary.method = "mirror": mirror_pass instead of ghost_pass
   std::vector<boundary::Slip> slip_of_body_;
+  boundary::OpenBoundaries open_;
   boundary::WallSegments walls_;
   boundary::GhostSettings ghost_settings_;
   boundary::GhostWorkspace ghost_ws_;

@@ -34,6 +34,22 @@ void write_structure(H5File& f, const fem::Structure& st) {
   for (const auto& q : st.quads()) quads.insert(quads.end(), q.begin(), q.end());
   f.write("structure/quads", quads);
 }
+
+// structure/segments (node pairs a -> b, the body on the left), their body and the fluid's force.
+void write_segments(H5File& f, const fem::Structure& st, const std::vector<double>& fx,
+                    const std::vector<double>& fy) {
+  const auto& segs = st.segments();
+  if (segs.empty() || fx.size() != segs.size()) return;
+  std::vector<std::int64_t> ab, body;
+  for (const auto& sg : segs) {
+    ab.insert(ab.end(), {sg.a, sg.b});
+    body.push_back(sg.body);
+  }
+  f.write("structure/segments", ab);
+  f.write("structure/segment_body", body);
+  f.write("structure/segment_fx", fx);
+  f.write("structure/segment_fy", fy);
+}
 }  // namespace
 
 FieldWriter::FieldWriter(fs::path dir) : dir_(std::move(dir)) {
@@ -52,7 +68,8 @@ void FieldWriter::resume(std::vector<double> times, std::vector<std::int64_t> st
 }
 
 void FieldWriter::write(const sph::FluidState& s, const fem::Structure* structure, double t,
-                        std::int64_t step) {
+                        std::int64_t step, const std::vector<double>* segment_fx,
+                        const std::vector<double>* segment_fy) {
   const std::size_t k = times_.size();
   const std::size_t n = s.n_owned;
   commit_atomically(dir_ / frame_name(k), [&](const fs::path& tmp) {
@@ -71,10 +88,16 @@ void FieldWriter::write(const sph::FluidState& s, const fem::Structure* structur
     f.write("rho", head(s.rho));
     f.write("p", head(s.p));
     f.write("id", std::vector<std::int64_t>(s.id.begin(), s.id.begin() + n));
+    std::vector<std::int64_t> zone(n);  // 0 fluid, 1 inlet buffer, 2 outlet buffer
+    for (std::size_t i = 0; i < n; ++i) zone[i] = static_cast<std::int64_t>(s.zone[i]);
+    f.write("zone", zone);
     f.write_attribute("time", t);
     f.write_attribute("step", static_cast<std::int64_t>(step));
     f.write_attribute("units", std::string("SI: m, m/s, kg/m^3, Pa"));
     if (structure != nullptr) write_structure(f, *structure);
+    if (structure != nullptr && segment_fx != nullptr && segment_fy != nullptr) {
+      write_segments(f, *structure, *segment_fx, *segment_fy);
+    }
   });
   if (structure != nullptr) {
     structure_nodes_ = structure->num_nodes();
@@ -85,6 +108,14 @@ void FieldWriter::write(const sph::FluidState& s, const fem::Structure* structur
   counts_.push_back(static_cast<std::int64_t>(n));
   write_index();
   write_xdmf();
+}
+
+void FieldWriter::remove_frames_after_last() const {
+  for (std::size_t k = times_.size();; ++k) {
+    const fs::path f = dir_ / frame_name(k);
+    if (!fs::exists(f)) break;  // frames are numbered without gaps
+    fs::remove(f);
+  }
 }
 
 void FieldWriter::write_index() const {

@@ -16,12 +16,17 @@ class FieldWriter {
  public:
   explicit FieldWriter(std::filesystem::path dir);
   // One output time: the fluid particles and, where there is one, the structure's nodes, quads,
-  // displacement, velocity and nodal Cauchy stress.
-  void write(const sph::FluidState& s, const fem::Structure* structure, double t,
-             std::int64_t step);
+  // displacement, velocity, nodal Cauchy stress and, where walls are, the wetted segments with
+  // the fluid's force on each (N/m).
+  void write(const sph::FluidState& s, const fem::Structure* structure, double t, std::int64_t step,
+             const std::vector<double>* segment_fx = nullptr,
+             const std::vector<double>* segment_fy = nullptr);
   // Frames written before a checkpoint, so a restart continues the same sequence.
   void resume(std::vector<double> times, std::vector<std::int64_t> steps,
               std::vector<std::int64_t> counts);
+  // Deletes frame files numbered past the frames written so far: left by an earlier, longer run
+  // into the same folder, or by the part of a run after the checkpoint it restarts from.
+  void remove_frames_after_last() const;
   [[nodiscard]] const std::vector<double>& times() const { return times_; }
   [[nodiscard]] const std::vector<std::int64_t>& steps() const { return steps_; }
   [[nodiscard]] const std::vector<std::int64_t>& counts() const { return counts_; }

@@ -5,11 +5,28 @@
 namespace ghostfsi::sph {
 
 void FluidState::resize(std::size_t n) {
-  for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &ax, &ay, &drho, &shift_x, &shift_y}) {
-    a->resize(n, 0.0);
-  }
-  id.resize(n, 0);
+  for_each_array([n](auto& a) { a.resize(n, {}); });  // zone: Zone{} = Zone::fluid
   n_owned = n;
+}
+
+std::size_t FluidState::push_copy(std::size_t i) {
+  for_each_array([i](auto& a) {
+    const auto v = a[i];  // a copy: push_back may reallocate
+    a.push_back(v);
+  });
+  n_owned = size();
+  return size() - 1;
+}
+
+void FluidState::remove_flagged(const std::vector<std::uint8_t>& flag) {
+  for_each_array([&flag](auto& a) {
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (!flag[k]) a[w++] = a[k];
+    }
+    a.resize(w);
+  });
+  n_owned = size();
 }
 
 void FluidState::permute(const std::vector<std::uint32_t>& order, FluidState& scratch) {
@@ -32,6 +49,7 @@ void FluidState::permute(const std::vector<std::uint32_t>& order, FluidState& sc
     scratch.shift_x[k] = shift_x[o];
     scratch.shift_y[k] = shift_y[o];
     scratch.id[k] = id[o];
+    scratch.zone[k] = zone[o];
   }
   scratch.n_owned = n_owned;
   std::swap(*this, scratch);

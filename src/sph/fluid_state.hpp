@@ -8,6 +8,10 @@
 
 namespace ghostfsi::sph {
 
+// Fluid particles proper, or particles of an open boundary's buffer (boundary/open_boundary):
+// an inlet's carry the prescribed velocity, an outlet's the prescribed pressure.
+enum class Zone : std::uint8_t { fluid = 0, inlet = 1, outlet = 2 };
+
 struct FluidState {
   // Primary state, advanced by the integrator (SI units).
   std::vector<double> x, y;    // position, m
@@ -16,6 +20,7 @@ struct FluidState {
   std::vector<double> p;       // pressure, Pa
   std::vector<double> m;       // mass, kg (per unit depth)
   std::vector<std::int64_t> id;
+  std::vector<Zone> zone;  // all fluid in a closed scene
   // Rates of the last evaluation, needed by the next kick.
   std::vector<double> ax, ay, drho;
   // Particle displacement (12) from the last evaluation, applied in the next drift.
@@ -28,6 +33,18 @@ struct FluidState {
   // Reorders every array so that new[k] = old[order[k]], in one parallel pass that fills
   // `scratch` (kept by the caller to avoid reallocation) and then swaps it in.
   void permute(const std::vector<std::uint32_t>& order, FluidState& scratch);
+  // Appends a copy of particle i (the caller then sets what differs) and returns its index.
+  std::size_t push_copy(std::size_t i);
+  // Removes the particles whose flag is set, keeping the others in order.
+  void remove_flagged(const std::vector<std::uint8_t>& flag);
+
+  // Every per-particle array, for operations that treat them alike.
+  template <class F>
+  void for_each_array(F&& f) {
+    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &ax, &ay, &drho, &shift_x, &shift_y}) f(*a);
+    f(id);
+    f(zone);
+  }
 };
 
 }  // namespace ghostfsi::sph

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "boundary/open_boundary.hpp"
 #include "case/case_error.hpp"
 #include "ghostfsi/kernels/wcsph.hpp"
 
@@ -47,6 +48,12 @@ FluidState make_initial_state(const Case& c) {
     const double y = d.y_min + (static_cast<double>(j) + 0.5) * dx;
     for (long i = 0; i < nx; ++i) {
       const double x = d.x_min + (static_cast<double>(i) + 0.5) * dx;
+      // Open-boundary buffers first: they take their lattice points from any region.
+      if (const Zone z = boundary::buffer_zone_at(c, x, y); z != Zone::fluid) {
+        push(x, y, 0.0, 0.0, z == Zone::outlet ? c.outlet->pressure : f.p0);
+        s.zone.push_back(z);
+        continue;
+      }
       for (std::size_t r = 0; r < c.regions.size(); ++r) {
         const auto& reg = c.regions[r];
         if (!reg.shape.contains(x, y)) continue;
@@ -54,6 +61,7 @@ FluidState make_initial_state(const Case& c) {
         for (const auto& e : reg.exclude) excluded = excluded || e.contains(x, y);
         if (excluded) continue;
         ++per_region[r];
+        s.zone.push_back(Zone::fluid);
         switch (reg.initial) {
           case InitialField::rest:
             push(x, y, 0.0, 0.0, f.p0);
