@@ -78,4 +78,29 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
   return out;
 }
 
+Oscillation analyse_steady(const std::vector<double>& t, const std::vector<double>& s,
+                           double t_from, double t_to) {
+  Oscillation o;
+  double area = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  double t_first = 0.0, t_last = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < t_from || t[k] > t_to) continue;
+    if (n > 0) area += 0.5 * (s[k] + s[k - 1]) * (t[k] - t[k - 1]);
+    if (n == 0) t_first = t[k];
+    t_last = t[k];
+    lo = std::min(lo, s[k]);
+    hi = std::max(hi, s[k]);
+    ++n;
+  }
+  if (n < 2 || !(t_last > t_first)) return o;
+  o.ok = true;
+  o.mean = area / (t_last - t_first);
+  o.amplitude = 0.5 * (hi - lo);
+  o.frequency = std::numeric_limits<double>::quiet_NaN();
+  o.t_begin = t_first;
+  o.t_end = t_last;
+  return o;
+}
+
 }  // namespace ghostfsi::analysis

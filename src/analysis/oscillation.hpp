@@ -30,4 +30,9 @@ struct Oscillation {
     double t_from = -std::numeric_limits<double>::infinity(),
     double t_to = std::numeric_limits<double>::infinity(), int periods = 1);
 
+// A signal that should be steady: the trapezoidal time average over t_from <= t <= t_to, and
+// half its range as the amplitude; frequency NaN, periods 0; ok with two samples or more.
+[[nodiscard]] Oscillation analyse_steady(const std::vector<double>& t, const std::vector<double>& s,
+                                         double t_from, double t_to);
+
 }  // namespace ghostfsi::analysis

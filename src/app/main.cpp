@@ -50,7 +50,21 @@ void print_scene(const ghostfsi::Case& c, const ghostfsi::Simulation& sim) {
       f.shifting_beta > 0 ? fmt::format(", displacement (12) beta = {}", f.shifting_beta) : "",
       f.density_filter_every > 0 ? fmt::format("every {} steps", f.density_filter_every)
                                  : std::string("off"));
-  fmt::print("            ghost pass: none (wall coupling lands with issue 4)\n");
+  if (sim.has_walls()) {
+    fmt::print("walls       {} segments, {} particles (section 5){}\n", sim.walls().size(),
+               c.boundary.method == ghostfsi::BoundaryMethod::ghost ? "ghost" : "mirror",
+               sim.structure()->moves() ? ", moving: re-binned every step" : ", static");
+  } else {
+    fmt::print("walls       none\n");
+  }
+  if (c.inlet) {
+    fmt::print("inlet       x = {} m, {} columns, mean {} m/s, ramp {} s\n", c.inlet->x,
+               c.inlet->layers, c.inlet->mean_velocity, c.inlet->ramp_time);
+  }
+  if (c.outlet) {
+    fmt::print("outlet      x = {} m, {} columns, p = {} Pa\n", c.outlet->x, c.outlet->layers,
+               c.outlet->pressure);
+  }
   fmt::print("output      {} (fields every {} s, checkpoints every {} s)\n", c.output.dir,
              c.output.fields_every, c.output.checkpoint_every);
 }

@@ -86,7 +86,7 @@ void OpenBoundaries::spawn_inlet_particle(sph::FluidState& s, std::size_t parent
   for (auto* a : {&s.ax, &s.ay, &s.shift_x, &s.shift_y}) (*a)[k] = 0.0;
 }
 
-void OpenBoundaries::update(sph::FluidState& s, double t) {
+void OpenBoundaries::update(sph::FluidState& s, double t, double dt) {
   const std::size_t n = s.size();
   const bool count = t >= flux_t_from_;
   crossed_inlet_.clear();
@@ -95,9 +95,16 @@ void OpenBoundaries::update(sph::FluidState& s, double t) {
   const double in_x = inlet_ ? inlet_->x : 0.0, in_end = inlet_ ? in_x - inlet_->layers * dx_ : 0.0;
   const double out_x = outlet_ ? outlet_->x : 0.0;
   const double out_end = outlet_ ? out_x + outlet_->layers * dx_ : 0.0;
+  const double w_in = inlet_ ? inlet_->layers * dx_ : 0.0;
+  const double w_out = outlet_ ? outlet_->layers * dx_ : 0.0;
+  double slab_in = 0.0, slab_out = 0.0;  // sum m vx over each slab
   for (std::size_t i = 0; i < n; ++i) {
     const double x = s.x[i];
     Zone z = s.zone[i];
+    if (z == Zone::fluid) {
+      if (inlet_ && x >= in_x && x < in_x + w_in) slab_in += s.m[i] * s.vx[i];
+      if (outlet_ && x < out_x && x >= out_x - w_out) slab_out += s.m[i] * s.vx[i];
+    }
     if (inlet_) {
       if (z == Zone::inlet) {
         if (x >= in_x) {
@@ -134,6 +141,11 @@ void OpenBoundaries::update(sph::FluidState& s, double t) {
       }
     }
     s.zone[i] = z;
+  }
+  if (count) {
+    counters_.flux_in_integral += dt * (inlet_ ? slab_in / w_in : 0.0);
+    counters_.flux_out_integral += dt * (outlet_ ? slab_out / w_out : 0.0);
+    counters_.flux_time += dt;
   }
   for (const std::size_t i : crossed_inlet_) spawn_inlet_particle(s, i, t);
   if (any_removed) {

@@ -32,6 +32,11 @@ struct OpenBoundaryCounters {
   double mass_in = 0.0;    // kg per m depth that crossed the inlet plane since flux_t_from
   double mass_out = 0.0;   // ... the outlet plane
   double mass_lost = 0.0;  // fluid that left upstream through the inlet buffer (backflow)
+  // Time integrals from flux_t_from of the mass flux through a slab of the buffer's width
+  // downstream of the inlet plane and upstream of the outlet plane, sum m vx / width: a smooth
+  // estimate, where counting crossings jumps by a whole column of particles at a time.
+  double flux_in_integral = 0.0, flux_out_integral = 0.0;  // kg/m
+  double flux_time = 0.0;                                  // s
   std::int64_t next_id = 0;
 };
 
@@ -49,8 +54,9 @@ class OpenBoundaries {
   void initialise(sph::FluidState& s);
   // After a rate evaluation: buffer particles follow their prescribed motion, not the forces.
   void impose_rates(sph::FluidState& s) const;
-  // At the end of a step (time t): prescribed values, zone changes, new and removed particles.
-  void update(sph::FluidState& s, double t);
+  // At the end of a step of dt that ends at t: prescribed values, zone changes, new and
+  // removed particles, the mass-flux integrals.
+  void update(sph::FluidState& s, double t, double dt);
 
   [[nodiscard]] OpenBoundaryCounters& counters() { return counters_; }
   [[nodiscard]] const OpenBoundaryCounters& counters() const { return counters_; }

@@ -423,8 +423,9 @@ Case load_case(const CaseDocument& doc) {
       a.signal = o.string("signal", "probes.csv column to analyse, e.g. A.uy");
       a.t_from = o.non_negative_or("t_from", 0.0, "start of the analysis window, s");
       a.t_to = o.non_negative_or("t_to", 0.0, "end of the window, s (0: end of the run)");
-      const auto periods = o.integer_or("periods", 1, "whole periods analysed at the window end");
-      if (periods < 1) o.fail("periods", "must be at least 1");
+      const auto periods = o.integer_or(
+          "periods", 1, "whole periods analysed at the window end; 0 = a steady signal");
+      if (periods < 0) o.fail("periods", "must be at least 1, or 0 for a steady signal");
       a.periods = static_cast<int>(periods);
       c.oscillations.push_back(a);
     }

@@ -82,6 +82,8 @@ struct OscillationAnalysisSpec {
   std::string signal;  // a probes.csv column, e.g. "A.uy"
   double t_from = 0.0;
   double t_to = 0.0;  // 0: the end of the run
+  // 0: a steady signal: NAME_mean is the time average over the window, NAME_amplitude half
+  // its range (how far from steady it still is), NAME_frequency_hz NaN.
   int periods = 1;
 };
 

@@ -61,7 +61,8 @@ void ProbeRecorder::add_analysis(io::Summary& summary) const {
     const auto& a = case_.oscillations[k];
     const auto s = series(column(a.signal, ""));
     const double to = a.t_to > 0.0 ? a.t_to : std::numeric_limits<double>::infinity();
-    const auto o = analysis::analyse_oscillation(t, s, a.t_from, to, a.periods);
+    const auto o = a.periods > 0 ? analysis::analyse_oscillation(t, s, a.t_from, to, a.periods)
+                                 : analysis::analyse_steady(t, s, a.t_from, to);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     summary.set(a.name + "_mean", o.ok ? o.mean : nan);
     summary.set(a.name + "_amplitude", o.ok ? o.amplitude : nan);

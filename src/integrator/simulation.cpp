@@ -279,7 +279,7 @@ void Simulation::step() {
                            has_walls_ ? &walls_ : nullptr);
       s_.rho.swap(rhoe_);
     }
-    if (open_.active()) open_.update(s_, t_);
+    if (open_.active()) open_.update(s_, t_, dt);
     update_pressure_and_limits();
   }
   dt_next_ = stable_dt();
@@ -392,7 +392,9 @@ void Simulation::save_checkpoint(const fs::path& file) const {
       for (std::size_t i = 0; i < zone.size(); ++i) zone[i] = static_cast<std::int64_t>(s_.zone[i]);
       f.write("zone", zone);
       const auto& oc = open_.counters();
-      f.write("open_boundary_mass", std::vector<double>{oc.mass_in, oc.mass_out, oc.mass_lost});
+      f.write("open_boundary_mass",
+              std::vector<double>{oc.mass_in, oc.mass_out, oc.mass_lost, oc.flux_in_integral,
+                                  oc.flux_out_integral, oc.flux_time});
       f.write_attribute("open_boundary_next_id", oc.next_id);
     }
     f.write_attribute("step", step_);
@@ -430,7 +432,7 @@ void Simulation::load_checkpoint(const fs::path& file) {
   if (open_.active()) {
     const auto zone = f.read_int64("zone");
     const auto mass = f.read_doubles("open_boundary_mass");
-    if (zone.size() != s_.size() || mass.size() != 3) {
+    if (zone.size() != s_.size() || mass.size() != 6) {
       throw CaseError(fmt::format("--restart: {} holds no open-boundary state that fits {}",
                                   file.string(), case_.file));
     }
@@ -439,6 +441,9 @@ void Simulation::load_checkpoint(const fs::path& file) {
     oc.mass_in = mass[0];
     oc.mass_out = mass[1];
     oc.mass_lost = mass[2];
+    oc.flux_in_integral = mass[3];
+    oc.flux_out_integral = mass[4];
+    oc.flux_time = mass[5];
     oc.next_id = f.read_attribute_int("open_boundary_next_id");
   }
   step_ = f.read_attribute_int("step");
@@ -503,13 +508,16 @@ double Simulation::poiseuille_error() const {
 
 void Simulation::add_analysis(io::Summary& s) const {
   if (open_.active()) {
-    // Mass through each plane per unit time and depth, averaged from analysis.flux_t_from.
-    const double span = t_ - case_.flux_t_from;
+    // Mass flux through each plane per unit depth, averaged from analysis.flux_t_from; the
+    // crossings count the same mass in whole particles (bookkeeping, exact over long times).
     const auto& oc = open_.counters();
+    const double span = oc.flux_time;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    s.set("inflow_rate", span > 0.0 ? oc.mass_in / span : nan);    // kg/(s m)
-    s.set("outflow_rate", span > 0.0 ? oc.mass_out / span : nan);  // kg/(s m)
-    s.set("backflow_mass", oc.mass_lost);                          // kg/m, whole run
+    s.set("inflow_rate", span > 0.0 ? oc.flux_in_integral / span : nan);    // kg/(s m)
+    s.set("outflow_rate", span > 0.0 ? oc.flux_out_integral / span : nan);  // kg/(s m)
+    s.set("inflow_crossings_rate", span > 0.0 ? oc.mass_in / span : nan);   // kg/(s m)
+    s.set("outflow_crossings_rate", span > 0.0 ? oc.mass_out / span : nan);
+    s.set("backflow_mass", oc.mass_lost);  // kg/m, whole run
     std::int64_t buffer = 0;
     for (const auto z : s_.zone) buffer += z != sph::Zone::fluid;
     s.set("buffer_particles", buffer);
