@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "case/reader.hpp"
 #include "fem/structure_case.hpp"
+#include "geometry/naca.hpp"
 #include "ghostfsi/kernels/time_step.hpp"
 #include "ghostfsi/kernels/wcsph.hpp"
 
@@ -131,9 +133,19 @@ OutputSpec parse_output(const Table& root, const std::string& name) {
 
 geometry::Shape parse_shape(const Table& t) {
   const std::string kind =
-      t.choice("shape", "", {"rectangle", "circle", "polygon"}, "shape of the region");
+      t.choice("shape", "", {"rectangle", "circle", "polygon", "naca"}, "shape of the region");
   geometry::Shape s;
-  if (kind == "rectangle") {
+  if (kind == "naca") {
+    // The same keys as the body mesh "naca" give the same polygon as its wetted surface.
+    const auto g = fem::parse_naca_geometry(t);
+    const double clearance =
+        t.non_negative_or("clearance", 0.0, "margin grown around the profile, m");
+    try {
+      s = geometry::naca_shape(g, clearance);
+    } catch (const std::invalid_argument& e) {
+      t.fail("shape", e.what());
+    }
+  } else if (kind == "rectangle") {
     if (t.has("center")) {
       const auto c = t.vec2("center", "rectangle centre [x, y], m");
       const auto sz = t.vec2("size", "rectangle size [width, height], m");

@@ -5,6 +5,7 @@ target_sources(ghostfsi_core PRIVATE
   internal_force.cpp
   mesh.cpp
   meshers.cpp
+  naca.cpp
   quad_eas.cpp
   rigid_motion.cpp
   segments.cpp

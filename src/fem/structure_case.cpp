@@ -1,10 +1,14 @@
 #include "fem/structure_case.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "fem/gmsh_reader.hpp"
 #include "fem/meshers.hpp"
+#include "fem/naca.hpp"
 #include "fem/selection.hpp"
 
 namespace ghostfsi::fem {
@@ -17,10 +21,32 @@ int count(const Table& t, std::string_view key, std::string_view what) {
   return static_cast<int>(n);
 }
 
+Mesh parse_naca_mesh(const Table& b) {
+  const geometry::NacaGeometry g = parse_naca_geometry(b);
+  NacaMeshOptions o;
+  const auto layers = b.integer_or("layers", 1, "rows of elements under the surface");
+  if (layers < 1 || layers > 50) b.fail("layers", "must be a whole number from 1 to 50");
+  o.layers = static_cast<int>(layers);
+  // Square-ish elements by default: the band is as deep as an element is long, per layer.
+  o.layer_thickness =
+      b.positive_or("layer_thickness", o.layers * g.element_size,
+                    "depth of the element band under the surface, m (default layers x "
+                    "element_size)");
+  const double t_abs = g.profile.t * g.profile.chord;
+  if (o.layer_thickness >= 0.25 * t_abs) {
+    b.fail("layer_thickness", fmt::format("must be below a quarter of the profile's thickness "
+                                          "t x chord = {:.6g} m; lower it or layers",
+                                          t_abs));
+  }
+  return naca_mesh(g, o);
+}
+
 Mesh parse_mesh(const Table& b) {
-  const std::string kind = b.choice(
-      "mesh", "", {"rectangle", "turek_hron_bar", "ring", "channel_wall", "gmsh"}, "body mesh");
+  const std::string kind =
+      b.choice("mesh", "", {"rectangle", "turek_hron_bar", "ring", "channel_wall", "naca", "gmsh"},
+               "body mesh");
   try {
+    if (kind == "naca") return parse_naca_mesh(b);
     if (kind == "rectangle") {
       return rectangle_mesh(b.vec2("origin", "lower-left corner, m"), b.positive("lx", "length, m"),
                             b.positive("ly", "height, m"), count(b, "nx", "elements along x"),
@@ -129,6 +155,53 @@ RigidMotion parse_motion(const Table& b) {
 
 }  // namespace
 
+geometry::NacaGeometry parse_naca_geometry(const Table& t) {
+  geometry::NacaGeometry g;
+  const bool by_code = t.has("code");
+  const bool by_numbers = t.has("camber") || t.has("camber_position") || t.has("thickness_ratio");
+  if (by_code == by_numbers) {
+    t.fail("code",
+           "give either code = \"5515\" or camber, camber_position and thickness_ratio "
+           "(fractions of the chord), not both and not neither");
+  }
+  if (by_code) {
+    try {
+      g.profile = geometry::naca_from_code(t.string("code", "NACA 4-digit code, e.g. \"5515\""));
+    } catch (const std::invalid_argument& e) {
+      t.fail("code", e.what());
+    }
+  } else {
+    g.profile.m = t.number_or("camber", 0.0, "maximum camber m, fraction of the chord");
+    g.profile.p =
+        t.number_or("camber_position", 0.0, "chordwise position p of the maximum camber, 0-1");
+    g.profile.t = t.number("thickness_ratio", "maximum thickness t, fraction of the chord");
+    if (!(g.profile.t > 0.0 && g.profile.t <= 0.4))
+      t.fail("thickness_ratio", "must lie in (0, 0.4], e.g. 0.15 for 15 % of the chord");
+    if (!(g.profile.m >= 0.0 && g.profile.m < 0.1))
+      t.fail("camber", "must lie in [0, 0.1), e.g. 0.05 for 5 % of the chord");
+    if (g.profile.m > 0.0 && !(g.profile.p > 0.0 && g.profile.p < 1.0))
+      t.fail("camber_position", "must lie in (0, 1) when camber > 0, e.g. 0.5 for mid-chord");
+  }
+  g.profile.chord = t.positive("chord", "chord length, m");
+  g.profile.leading_edge = t.vec2("leading_edge", "leading edge [x, y], m");
+  const double alpha =
+      t.number_or("angle_of_attack_deg", 0.0,
+                  "angle of attack in degrees, positive nose up for a flow in +x, about the LE");
+  if (!(std::abs(alpha) < 90.0)) t.fail("angle_of_attack_deg", "must lie within (-90, 90)");
+  g.profile.angle_of_attack = alpha * M_PI / 180.0;
+  g.element_size = t.positive("element_size", "vertex spacing along the surface, m");
+  if (g.element_size > 0.1 * g.profile.chord) {
+    t.fail("element_size",
+           fmt::format("must not exceed chord / 10 = {:.6g} m", 0.1 * g.profile.chord));
+  }
+  g.spacing =
+      t.choice("spacing", "uniform", {"uniform", "cosine"},
+               "vertex spacing: equal arc length, or cosine-clustered at both edges") == "cosine"
+          ? geometry::NacaSpacing::cosine
+          : geometry::NacaSpacing::uniform;
+  return g;
+}
+
 StructureSpec parse_structure(const Table& s) {
   StructureSpec spec;
   spec.damping = s.non_negative_or("damping", 0.0, "mass-proportional damping coefficient, 1/s");
@@ -159,6 +232,14 @@ StructureSpec parse_structure(const Table& s) {
     body.wetted_group = b.string_or("wetted_group", "", "edge group of the wetted surface");
     if (!body.wetted_group.empty() && !body.mesh.edge_groups.count(body.wetted_group))
       b.fail("wetted_group", "the mesh has no edge group of this name");
+    // The naca mesh is a hollow band: its inner face is a boundary too, and must not become
+    // a wall the fluid could see.
+    if (body.wetted && b.string("mesh", "") == "naca" && body.wetted_group != "wetted" &&
+        body.wetted_group != "upper" && body.wetted_group != "lower") {
+      b.fail("wetted_group",
+             "a \"naca\" mesh is a hollow band of elements; set wetted_group = \"wetted\" so "
+             "only its outer surface meets the fluid");
+    }
     spec.bodies.push_back(std::move(body));
   }
   return spec;

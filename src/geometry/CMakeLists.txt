@@ -1,1 +1,1 @@
-target_sources(ghostfsi_core PRIVATE shape.cpp)
+target_sources(ghostfsi_core PRIVATE naca.cpp shape.cpp)

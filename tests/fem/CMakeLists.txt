@@ -12,3 +12,6 @@ ghostfsi_add_test(test_fem SOURCES
 
 # Turek-Hron CSM1/CSM3 on a 40 x 4 bar: about 20 s, so not in the "unit" label.
 ghostfsi_add_test(test_fem_regression SOURCES test_csm_regression.cpp LABELS regression)
+
+# NACA profile (32)-(34), its body mesh, exclusion shape and case keys.
+ghostfsi_add_test(test_naca SOURCES test_naca.cpp)
