@@ -15,3 +15,12 @@ ghostfsi_add_test(test_fem_regression SOURCES test_csm_regression.cpp LABELS reg
 
 # NACA profile (32)-(34), its body mesh, exclusion shape and case keys.
 ghostfsi_add_test(test_naca SOURCES test_naca.cpp)
+
+# scripts/naca_plot.py on synthetic data with known answers (skipped, code 77, without Debian's
+# python3-numpy, -h5py and -matplotlib).
+find_program(GHOSTFSI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GHOSTFSI_SYSTEM_PYTHON)
+  add_test(NAME naca_plot_self_test
+           COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/naca_plot.py --self-test)
+  set_tests_properties(naca_plot_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
