@@ -15,6 +15,8 @@ ghostfsi_add_test(test_fem_regression SOURCES test_csm_regression.cpp LABELS reg
 
 # NACA profile (32)-(34), its body mesh, exclusion shape and case keys.
 ghostfsi_add_test(test_naca SOURCES test_naca.cpp)
+# The airfoil submerged at rest: its buoyancy from the ghost forces, about 20 s.
+ghostfsi_add_test(test_naca_regression SOURCES test_naca_regression.cpp LABELS regression)
 
 # scripts/naca_plot.py on synthetic data with known answers (skipped, code 77, without Debian's
 # python3-numpy, -h5py and -matplotlib).
