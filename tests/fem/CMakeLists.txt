@@ -12,3 +12,17 @@ ghostfsi_add_test(test_fem SOURCES
 
 # Turek-Hron CSM1/CSM3 on a 40 x 4 bar: about 20 s, so not in the "unit" label.
 ghostfsi_add_test(test_fem_regression SOURCES test_csm_regression.cpp LABELS regression)
+
+# NACA profile (32)-(34), its body mesh, exclusion shape and case keys.
+ghostfsi_add_test(test_naca SOURCES test_naca.cpp)
+# The airfoil submerged at rest: its buoyancy from the ghost forces, about 20 s.
+ghostfsi_add_test(test_naca_regression SOURCES test_naca_regression.cpp LABELS regression)
+
+# scripts/naca_plot.py on synthetic data with known answers (skipped, code 77, without Debian's
+# python3-numpy, -h5py and -matplotlib).
+find_program(GHOSTFSI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GHOSTFSI_SYSTEM_PYTHON)
+  add_test(NAME naca_plot_self_test
+           COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/naca_plot.py --self-test)
+  set_tests_properties(naca_plot_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
