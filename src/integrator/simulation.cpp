@@ -13,6 +13,7 @@
 #include "analysis/channel_flows.hpp"
 #include "boundary/line_of_sight.hpp"
 #include "boundary/moments.hpp"
+#include "boundary/penetration.hpp"
 #include "case/case_error.hpp"
 #include "ghostfsi/kernels/smoothing_kernel.hpp"
 #include "ghostfsi/kernels/time_step.hpp"
@@ -179,6 +180,33 @@ void Simulation::evaluate_rates(double dt) {
     boundary::ghost_pass(case_.fluid.kernel, grid_, walls_, model_, ghost_settings_, gin, out,
                          s_.id.data(), ghost_ws_);
   }
+  momentum_residual_max_ = std::max(momentum_residual_max_, momentum_residual());
+}
+
+// (27) in sum: what the fluid gains from its pair and wall terms, sum m_i (a_i - g), and what
+// the segments get, sum F_s, cancel; relative to sum m_i |a_i - g|. Before the buffers of open
+// boundaries replace their particles' rates.
+double Simulation::momentum_residual() const {
+  const std::size_t n = s_.size();
+  double px = 0.0, py = 0.0, scale = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : px, py, scale) if (static_cast <long>(n) > parallel::kMinParallelStream)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ax = s_.ax[i] - model_.gx, ay = s_.ay[i] - model_.gy;
+    px += s_.m[i] * ax;
+    py += s_.m[i] * ay;
+    scale += s_.m[i] * std::hypot(ax, ay);
+  }
+  for (std::size_t k = 0; k < ghost_ws_.seg_fx.size(); ++k) {
+    px += ghost_ws_.seg_fx[k];
+    py += ghost_ws_.seg_fy[k];
+  }
+  return scale > 0.0 ? std::hypot(px, py) / scale : 0.0;
+}
+
+void Simulation::count_penetrations() {
+  if (!has_walls_) return;
+  penetrations_ += static_cast<double>(
+      boundary::count_penetrations(grid_, walls_, s_.x.data(), s_.y.data(), s_.size()));
 }
 
 void Simulation::update_pressure_and_limits() {
@@ -373,6 +401,8 @@ void Simulation::visit_checkpoint(Self& self, Arrays&& arrays, Scalars&& scalars
                          {"kinetic_energy_0", &self.kinetic_energy_0_},
                          {"poiseuille_transient_error", &self.poiseuille_transient_error_},
                          {"poiseuille_transient_t", &self.poiseuille_transient_t_},
+                         {"momentum_residual_max", &self.momentum_residual_max_},
+                         {"penetrations", &self.penetrations_},
                          {"next_fields_t", &self.next_fields_t_},
                          {"next_probes_t", &self.next_probes_t_},
                          {"next_checkpoint_t", &self.next_checkpoint_t_}}) {
@@ -507,6 +537,11 @@ double Simulation::poiseuille_error() const {
 }
 
 void Simulation::add_analysis(io::Summary& s) const {
+  if (has_walls_) {
+    s.set("momentum_residual_max", momentum_residual_max_);
+    // Fluid particles found behind a wetted surface, summed over the probe samples.
+    s.set("penetrations", static_cast<std::int64_t>(penetrations_));
+  }
   if (open_.active()) {
     // Mass flux through each plane per unit depth, averaged from analysis.flux_t_from; the
     // crossings count the same mass in whole particles (bookkeeping, exact over long times).
@@ -612,6 +647,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
       initialise();
       fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
       probes.sample(*this);
+      count_penetrations();
       next_fields_t_ = o.fields_every;
       next_probes_t_ = o.probes_every;
       next_checkpoint_t_ = o.checkpoint_every;
@@ -639,6 +675,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
       if (probe_every > 0.0 &&
           (o.probes_every > 0.0 ? due(o.probes_every, next_probes_t_) : wrote_fields)) {
         probes.sample(*this);
+        count_penetrations();
         while (next_probes_t_ <= t_ * (1.0 + 1e-12)) next_probes_t_ += probe_every;
       }
       if (due(o.checkpoint_every, next_checkpoint_t_)) {
@@ -669,7 +706,10 @@ io::Summary Simulation::run(const RunOptions& opt) {
     if (tty) std::fprintf(stderr, "\n");
     if (fields.times().empty() || fields.times().back() < t_)
       fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
-    if (probes.rows().empty() || probes.last_time() < t_) probes.sample(*this);
+    if (probes.rows().empty() || probes.last_time() < t_) {
+      probes.sample(*this);
+      count_penetrations();
+    }
     probes.write();
     frame_times_ = fields.times();
     frame_steps_ = fields.steps();

@@ -92,6 +92,8 @@ class Simulation {
   void evaluate_rates(double dt);
   void update_pressure_and_limits();
   [[nodiscard]] double stable_dt() const;
+  [[nodiscard]] double momentum_residual() const;
+  void count_penetrations();
 
   Case case_;
   std::optional<fem::Structure> structure_;
@@ -122,6 +124,8 @@ class Simulation {
   double kinetic_energy_0_ = 0.0;
   double poiseuille_transient_error_ = -1.0;  // < 0 until t_transient is reached
   double poiseuille_transient_t_ = 0.0;
+  double momentum_residual_max_ = 0.0;  // over every evaluation
+  double penetrations_ = 0.0;           // particles inside a body, summed over probe samples
 
   // Output bookkeeping that a restart must continue.
   double next_fields_t_ = 0.0, next_probes_t_ = 0.0, next_checkpoint_t_ = 0.0;
