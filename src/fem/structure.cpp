@@ -144,7 +144,13 @@ double Structure::critical_dt() const {
 }
 
 void Structure::advance(double dt, double t) {
+  begin_step(dt, t);
+  end_step();
+}
+
+void Structure::begin_step(double dt, double t) {
   if (!(dt > 0.0)) throw std::invalid_argument("structure: advance needs dt > 0");
+  pending_h_ = 0.0;
   if (!has_deformable()) {
     place_prescribed(t + dt);
     last_substeps_ = 0;
@@ -152,14 +158,35 @@ void Structure::advance(double dt, double t) {
   }
   const int n = std::max(1, static_cast<int>(std::ceil(dt / critical_dt() - 1e-12)));
   const double h = dt / n;
-  for (int k = 0; k < n; ++k) substep(h, t + k * h);
+  for (int k = 0; k + 1 < n; ++k) substep(h, t + k * h);
+  kick_drift(h, t + (n - 1) * h);
+  pending_h_ = h;
   last_substeps_ = n;
+  // Until end_step the nodes show their velocity at t + dt as predicted with the forces of t
+  // (what the fluid's own evaluation extrapolates to); the half-step velocity is kept aside.
+  vx_half_ = vx_;
+  vy_half_ = vy_;
+  final_kick(h);
+}
+
+void Structure::end_step() {
+  if (pending_h_ > 0.0) {
+    vx_.swap(vx_half_);
+    vy_.swap(vy_half_);
+    final_kick(pending_h_);
+  }
+  pending_h_ = 0.0;
 }
 
 // Central difference (1) in velocity-Verlet form: half kick, drift, forces, half kick. The
 // damping force -c M v is explicit in the first half kick and implicit in the second, which
 // keeps the scheme second order and unconditionally stable in c.
 void Structure::substep(double h, double t) {
+  kick_drift(h, t);
+  final_kick(h);
+}
+
+void Structure::kick_drift(double h, double t) {
   const double gx = gravity_[0], gy = gravity_[1], c = damping_;
   for (int i : free_) {
     const double inv_m = 1.0 / mass_[i];
@@ -170,6 +197,10 @@ void Structure::substep(double h, double t) {
   }
   place_prescribed(t + h);
   compute_internal_forces();
+}
+
+void Structure::final_kick(double h) {
+  const double gx = gravity_[0], gy = gravity_[1], c = damping_;
   const double damp = 1.0 / (1.0 + 0.5 * h * c);
   for (int i : free_) {
     const double inv_m = 1.0 / mass_[i];

@@ -24,6 +24,14 @@ class Structure {
   // Advances from t to t + dt in n = ceil(dt / critical_dt()) equal sub-steps, holding the
   // caller's external nodal forces constant. Rigid-only scenes just place their nodes.
   void advance(double dt, double t);
+  // The same step in two parts, for a coupling that sees one time: begin_step runs the
+  // sub-steps but the last in full and the last up to its drift (half kick with the current
+  // external forces, drift to t + dt, internal forces there); the caller then sets the
+  // external forces at t + dt (the fluid evaluated against the moved walls) and end_step
+  // gives the last half kick with them. advance() = begin_step() + end_step(). Between the
+  // two, vx() and vy() are the velocities at t + dt predicted with the old external forces.
+  void begin_step(double dt, double t);
+  void end_step();
 
   // External nodal forces (N per unit depth) for the coming advance; the caller resets them.
   std::vector<double>& fext_x() { return fext_x_; }
@@ -104,6 +112,8 @@ class Structure {
     std::array<double, 4> N;
   };
   void substep(double h, double t);
+  void kick_drift(double h, double t);  // first half kick and drift of a sub-step
+  void final_kick(double h);            // its second half kick
   void place_prescribed(double t);
   void compute_internal_forces();
   void drop_buried_segments(const std::vector<int>& quad_body);
@@ -123,6 +133,8 @@ class Structure {
   std::array<double, 2> gravity_;
   long passes_ = 0;
   int last_substeps_ = 0;
+  double pending_h_ = 0.0;  // the sub-step begin_step left open for end_step
+  std::vector<double> vx_half_, vy_half_;  // its half-step velocities
 };
 
 }  // namespace ghostfsi::fem

@@ -277,12 +277,24 @@ void Simulation::step() {
   const double remaining = case_.time.t_end - t_;
   // Land on t_end exactly, also when the step falls short of it by a round-off sliver.
   if (dt >= remaining - 1e-9 * dt) dt = remaining;
-  // Staggered coupling: the structure moves from t_n to t_{n+1} under the segment forces of
-  // the evaluation at t_n (equal and opposite to what the fluid felt then, (27)); the fluid
-  // then drifts to t_{n+1} and is evaluated against the walls at t_{n+1}.
+  // One velocity-Verlet step of fluid and structure together, both at t_n at the start:
+  //   structure: half kick with the segment forces of t_n (27), drift to t_{n+1};
+  //   fluid: half kick, drift, evaluation against the walls at t_{n+1}, half kick;
+  //   structure: half kick with the segment forces of t_{n+1}.
+  // Each force enters both half kicks at the time it belongs to. Holding the forces of t_n
+  // over the whole structure step instead (a staggered scheme) lags the fluid's reaction by
+  // one step, which is negative damping: at the FSI2 density ratio the bar's thickness modes
+  // grew e-fold every 0.01 s (about 80 steps at dx = 0.01; the estimate k dt / 2m with the
+  // fluid's stiffness k = rho c^2 l / h on a surface node of mass m gives 0.008 s).
+  // The walls' velocity in the evaluation is the structure's at t_{n+1}, predicted with the
+  // forces of t_n, as the fluid's own velocity is.
   if (structure_) {
     apply_segment_forces_to_structure();
-    structure_->advance(dt, t_);
+    if (case_.has_fluid) {
+      structure_->begin_step(dt, t_);
+    } else {
+      structure_->advance(dt, t_);
+    }
     if (has_walls_ && walls_move_) {
       walls_.update(*structure_, slip_of_body_);
       walls_.bin(grid_);
@@ -290,6 +302,10 @@ void Simulation::step() {
     }
   }
   if (case_.has_fluid) advance_fluid(dt);
+  if (structure_ && case_.has_fluid) {
+    apply_segment_forces_to_structure();
+    structure_->end_step();
+  }
   ++step_;
   t_ = dt == remaining ? case_.time.t_end : t_ + dt;
   dt_last_ = dt;

@@ -1,6 +1,7 @@
 // The time loop of a scene: kick-drift-kick with one rate evaluation per step.
 //
-// Time levels (the fluid and, later, the structure see the same t):
+// Time levels (the fluid and the structure see the same t; the structure's half kicks bracket
+// the fluid's, see Simulation::step):
 //   state (x, v, rho) at t_n, rates (a, drho) evaluated at t_n;
 //   v, rho += dt/2 rates_n;  x += dt v + dx_shift            -> x at t_{n+1}
 //   rates_{n+1} from (x_{n+1}, v and rho extrapolated to t_{n+1})
