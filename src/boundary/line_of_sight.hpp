@@ -29,6 +29,7 @@ struct WallSight {
   static constexpr int kCapacity = WallSegments::kMaxAround;
   const WallSegments* walls;
   const parallel::CellGrid* grid;
+  double reach;  // the support radius: no pair is longer
 
   struct Near {
     kernels::GhostSegment segs[kCapacity];
@@ -39,8 +40,17 @@ struct WallSight {
     near.n = 0;
     const int ix = grid->cell_x(x), iy = grid->cell_y(y);
     if (!walls->near_wall(iy * grid->nx() + ix)) return true;
-    near.n = walls->segments_around(*grid, ix, iy, near.segs, kCapacity);
-    return near.n >= 0;
+    const int m = walls->segments_around(*grid, ix, iy, near.segs, kCapacity);
+    if (m < 0) return false;
+    // A pair i-j with |x_j - x_i| < reach can only cross a segment that comes within reach of
+    // x_i; the 3 x 3 cells hold about three times as many, each tested for every pair.
+    const kernels::Vec2 xi{x, y};
+    const double r2 = reach * reach;
+    for (int k = 0; k < m; ++k) {
+      const double d = kernels::distance_to_segment(near.segs[k], xi);
+      if (d * d < r2) near.segs[near.n++] = near.segs[k];
+    }
+    return true;
   }
   GHOSTFSI_FORCE_INLINE static bool blocked(const Near& near, kernels::Vec2 xi, kernels::Vec2 xj) {
     for (int k = 0; k < near.n; ++k) {

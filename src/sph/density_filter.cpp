@@ -89,7 +89,7 @@ void correct_density(KernelKind kind, const parallel::CellGrid& grid, double h, 
     });
   };
   if (walls != nullptr) {
-    with(boundary::WallSight{walls, &grid});
+    with(boundary::WallSight{walls, &grid, kernels::kMaxSupportOverH * h});
   } else {
     with(sph::NoSight{});
   }

@@ -21,7 +21,8 @@ void compute_fluid_rates(KernelKind kind, const parallel::CellGrid& grid, const 
                          const PairInputs& in, const PairOutputs& out, double shift_scale,
                          const boundary::WallSegments* walls) {
   if (walls != nullptr) {
-    run_fluid_pass(kind, grid, model, in, out, shift_scale, boundary::WallSight{walls, &grid});
+    run_fluid_pass(kind, grid, model, in, out, shift_scale,
+                   boundary::WallSight{walls, &grid, kernels::kMaxSupportOverH * model.h});
   } else {
     run_fluid_pass(kind, grid, model, in, out, shift_scale, NoSight{});
   }

@@ -94,4 +94,9 @@ struct WendlandC2 {
   [[nodiscard]] double f(double r, double /*inv_r*/) const { return f(r); }
 };
 
+// The widest support of the kernels above, for what must hold for whichever is chosen.
+inline constexpr double kMaxSupportOverH = CubicSpline::support_over_h > WendlandC2::support_over_h
+                                               ? CubicSpline::support_over_h
+                                               : WendlandC2::support_over_h;
+
 }  // namespace ghostfsi::kernels
