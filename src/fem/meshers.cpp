@@ -1,7 +1,10 @@
 #include "fem/meshers.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
+#include <string>
 
 namespace ghostfsi::fem {
 namespace {
@@ -10,21 +13,19 @@ void require_positive(int n, const char* what) {
   if (n < 1) throw std::invalid_argument(std::string("mesher: ") + what + " must be >= 1");
 }
 
-}  // namespace
-
-Mesh rectangle_mesh(std::array<double, 2> origin, double lx, double ly, int nx, int ny,
-                    double angle) {
-  require_positive(nx, "nx");
-  require_positive(ny, "ny");
-  if (!(lx > 0.0 && ly > 0.0)) throw std::invalid_argument("rectangle_mesh: sides must be > 0");
+// Quads between the along-coordinates u[0..nx] and v = ly j / ny, rotated by `angle` about
+// (u, v) = (0, 0), which is placed at `origin`.
+Mesh strip_mesh(std::array<double, 2> origin, const std::vector<double>& u, double ly, int ny,
+                double angle) {
+  const int nx = static_cast<int>(u.size()) - 1;
   Mesh m;
   const double c = std::cos(angle), s = std::sin(angle);
   auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
   for (int j = 0; j <= ny; ++j) {
     for (int i = 0; i <= nx; ++i) {
-      const double u = lx * i / nx, v = ly * j / ny;
-      m.x.push_back(origin[0] + c * u - s * v);
-      m.y.push_back(origin[1] + s * u + c * v);
+      const double v = ly * j / ny;
+      m.x.push_back(origin[0] + c * u[i] - s * v);
+      m.y.push_back(origin[1] + s * u[i] + c * v);
     }
   }
   for (int j = 0; j < ny; ++j) {
@@ -57,6 +58,18 @@ Mesh rectangle_mesh(std::array<double, 2> origin, double lx, double ly, int nx, 
   auto& all = m.edge_groups["boundary"];
   for (const auto* g : {&eb, &er, &et, &el}) all.insert(all.end(), g->begin(), g->end());
   return m;
+}
+
+}  // namespace
+
+Mesh rectangle_mesh(std::array<double, 2> origin, double lx, double ly, int nx, int ny,
+                    double angle) {
+  require_positive(nx, "nx");
+  require_positive(ny, "ny");
+  if (!(lx > 0.0 && ly > 0.0)) throw std::invalid_argument("rectangle_mesh: sides must be > 0");
+  std::vector<double> u(static_cast<std::size_t>(nx) + 1);
+  for (int i = 0; i <= nx; ++i) u[i] = lx * i / nx;
+  return strip_mesh(origin, u, ly, ny, angle);
 }
 
 Mesh turek_hron_bar_mesh(int nx, int ny) {
@@ -110,16 +123,55 @@ Mesh ring_mesh(std::array<double, 2> center, double r_in, double r_out, int n_th
 
 Mesh channel_wall_mesh(std::array<double, 2> p0, std::array<double, 2> p1, double thickness,
                        int n_along, int n_across) {
+  require_positive(n_along, "n_along");
+  const double len = std::hypot(p1[0] - p0[0], p1[1] - p0[1]);
+  std::vector<double> cuts(static_cast<std::size_t>(n_along) + 1);
+  for (int i = 0; i <= n_along; ++i) cuts[i] = len * i / n_along;
+  return channel_wall_mesh(p0, p1, thickness, cuts, n_across);
+}
+
+Mesh channel_wall_mesh(std::array<double, 2> p0, std::array<double, 2> p1, double thickness,
+                       const std::vector<double>& cuts, int n_across) {
+  require_positive(n_across, "n_across");
   const double dx = p1[0] - p0[0], dy = p1[1] - p0[1];
   const double len = std::hypot(dx, dy);
   if (!(len > 0.0)) throw std::invalid_argument("channel_wall_mesh: p0 and p1 coincide");
+  if (!(thickness > 0.0)) throw std::invalid_argument("channel_wall_mesh: thickness must be > 0");
+  if (cuts.size() < 2 || cuts.front() != 0.0 || std::abs(cuts.back() - len) > 1e-12 * len)
+    throw std::invalid_argument("channel_wall_mesh: the cuts must run from 0 to |p1 - p0|");
+  for (std::size_t k = 1; k < cuts.size(); ++k) {
+    if (!(cuts[k] > cuts[k - 1]))
+      throw std::invalid_argument("channel_wall_mesh: the cuts must increase strictly");
+  }
   // The rectangle's top side is p0->p1, so its body lies to the right of that direction.
   const double nx = -dy / len, ny = dx / len;  // left normal
   const std::array<double, 2> origin{p0[0] - thickness * nx, p0[1] - thickness * ny};
-  Mesh m = rectangle_mesh(origin, len, thickness, n_along, n_across, std::atan2(dy, dx));
+  Mesh m = strip_mesh(origin, cuts, thickness, n_across, std::atan2(dy, dx));
   m.edge_groups["wetted"] = m.edge_groups["top"];
   m.node_groups["wetted"] = m.node_groups["top"];
   return m;
+}
+
+std::vector<double> random_cuts(double length, double lmin, double lmax, std::uint64_t seed) {
+  if (!(lmin > 0.0)) throw std::invalid_argument("random_cuts: segment_min must be > 0");
+  if (!(lmax >= 2.0 * lmin)) {
+    throw std::invalid_argument(
+        "random_cuts: segment_max must be at least 2 segment_min, or a rest just longer than "
+        "segment_max could not be cut into pieces within the bounds");
+  }
+  if (!(length >= lmin))
+    throw std::invalid_argument("random_cuts: the wall is shorter than segment_min");
+  std::mt19937_64 gen(seed);
+  std::vector<double> cuts{0.0};
+  double pos = 0.0;
+  while (length - pos > lmax) {
+    const double hi = std::min(lmax, length - pos - lmin);
+    const double r = static_cast<double>(gen() >> 11) * 0x1.0p-53;  // [0, 1)
+    pos += lmin + (hi - lmin) * r;
+    cuts.push_back(pos);
+  }
+  cuts.push_back(length);
+  return cuts;
 }
 
 }  // namespace ghostfsi::fem

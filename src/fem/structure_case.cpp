@@ -1,5 +1,7 @@
 #include "fem/structure_case.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
@@ -40,10 +42,32 @@ Mesh parse_mesh(const Table& b) {
                        count(b, "n_r", "elements through the wall"));
     }
     if (kind == "channel_wall") {
-      return channel_wall_mesh(b.vec2("p0", "start of the wetted face, m"),
-                               b.vec2("p1", "end of the wetted face, m"),
-                               b.positive("thickness", "wall thickness, m"),
-                               count(b, "n_along", "elements along the wall"),
+      const auto p0 = b.vec2("p0", "start of the wetted face, m");
+      const auto p1 = b.vec2("p1", "end of the wetted face, m");
+      const double thickness = b.positive("thickness", "wall thickness, m");
+      if (!b.has("segment_min") && !b.has("segment_max") && !b.has("seed")) {
+        return channel_wall_mesh(p0, p1, thickness, count(b, "n_along", "elements along the wall"),
+                                 count(b, "n_across", "elements through the wall"));
+      }
+      // Elements of random lengths along the wall (issue 4: element size need not match dx).
+      if (b.has("n_along")) {
+        b.fail("n_along",
+               "give either n_along (equal elements) or segment_min, segment_max and seed "
+               "(random lengths), not both");
+      }
+      const double lmin = b.positive("segment_min", "shortest element along the wall, m");
+      const double lmax = b.positive("segment_max", "longest element along the wall, m");
+      if (lmax < 2.0 * lmin) {
+        b.fail("segment_max",
+               "must be at least 2 x segment_min, so that a rest just longer than segment_max "
+               "can still be cut into pieces within the bounds");
+      }
+      const auto seed = b.integer("seed", "seed of the element lengths (same seed, same mesh)");
+      if (seed < 0) b.fail("seed", "must be a whole number >= 0");
+      const double len = std::hypot(p1[0] - p0[0], p1[1] - p0[1]);
+      if (len < lmin) b.fail("segment_min", "is longer than the wall |p1 - p0|");
+      return channel_wall_mesh(p0, p1, thickness,
+                               random_cuts(len, lmin, lmax, static_cast<std::uint64_t>(seed)),
                                count(b, "n_across", "elements through the wall"));
     }
     const std::string file = b.string("file", "Gmsh .msh file, relative to the case file");

@@ -7,6 +7,7 @@ ghostfsi_add_test(test_fem SOURCES
   test_mesh.cpp
   test_oscillation.cpp
   test_patch.cpp
+  test_random_wall.cpp
   test_rigid.cpp
   test_structure_case.cpp)
 
