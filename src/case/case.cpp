@@ -129,7 +129,17 @@ OutputSpec parse_output(const Table& root, const std::string& name) {
   return o;
 }
 
-geometry::Shape parse_shape(const Table& t) {
+// The shape as written and the rotation/translation that places it.
+struct PlacedShape {
+  geometry::Shape base;
+  double angle = 0.0;  // rad
+  geometry::Point pivot{0.0, 0.0}, shift{0.0, 0.0};
+  [[nodiscard]] geometry::Shape placed() const {
+    return geometry::transformed(base, angle, pivot, shift);
+  }
+};
+
+PlacedShape parse_placed_shape(const Table& t) {
   const std::string kind =
       t.choice("shape", "", {"rectangle", "circle", "polygon"}, "shape of the region");
   geometry::Shape s;
@@ -164,13 +174,25 @@ geometry::Shape parse_shape(const Table& t) {
       t.vec2_or("pivot", {0.5 * (box.x_min + box.x_max), 0.5 * (box.y_min + box.y_max)},
                 "rotation pivot [x, y], m");
   const auto shift = t.vec2_or("translate", {0.0, 0.0}, "translation [dx, dy], m");
-  return geometry::transformed(s, angle * deg, pivot, shift);
+  return {s, angle * deg, pivot, shift};
+}
+
+geometry::Shape parse_shape(const Table& t) {
+  return parse_placed_shape(t).placed();
 }
 
 FluidRegionSpec parse_region(const Table& t, const std::string& label) {
   FluidRegionSpec r;
   r.label = label;
-  r.shape = parse_shape(t);
+  const PlacedShape placed = parse_placed_shape(t);
+  r.shape = placed.placed();
+  r.own_lattice = t.choice("lattice", "domain", {"domain", "shape"},
+                           "particle lattice: the domain's axis-aligned one, or the shape's own, "
+                           "rotated and translated with it") == "shape";
+  r.lattice_base = placed.base;
+  r.lattice_angle = placed.angle;
+  r.lattice_pivot = placed.pivot;
+  r.lattice_shift = placed.shift;
   for (const auto& ex : t.tables("exclude")) r.exclude.push_back(parse_shape(ex));
   const std::string ic =
       t.choice("initial", "rest", {"rest", "uniform", "taylor_green", "hydrostatic"},
@@ -309,6 +331,23 @@ Case load_case(const CaseDocument& doc) {
       a.t_transient = pa->positive("t_transient", "time of the transient comparison, s");
       if (a.t_transient > c.time.t_end) {
         pa->fail("t_transient", fmt::format("lies after time.t_end = {} s", c.time.t_end));
+      }
+      a.angle = deg * pa->number_or("angle", 0.0,
+                                    "direction of the plates from the x axis, degrees "
+                                    "counter-clockwise");
+      a.origin = pa->vec2_or("origin", {0.0, 0.0},
+                             "origin [x, y] of the channel frame, m (a point of the lower "
+                             "plate's line when y0 = 0)");
+      a.x_from = pa->number_or("x_from", -HUGE_VAL,
+                               "start of the measurement window along the plates, m, in the "
+                               "channel frame");
+      a.x_to = pa->number_or("x_to", HUGE_VAL,
+                             "end of the measurement window along the plates, m, in the "
+                             "channel frame");
+      if (!(a.x_to > a.x_from)) {
+        pa->fail("x_to", fmt::format("the window must be non-empty: x_to = {} m is not greater "
+                                     "than x_from = {} m",
+                                     a.x_to, a.x_from));
       }
       if (c.poiseuille) pa->fail("width", "give either a poiseuille or a couette analysis");
       c.poiseuille = a;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,14 @@ struct FluidRegionSpec {
   double U = 0.0;                            // taylor_green amplitude, m/s
   double wavelength = 1.0;                   // taylor_green period of the field, m
   double free_surface_y = 0.0;               // hydrostatic, m
+  // lattice = "shape": the particles sit on a lattice of the shape before its rotation and
+  // translation (points base.x_min + (i + 1/2) dx, ...), carried along with the shape, so a
+  // rotated channel is filled in rows parallel to its walls. Otherwise ("domain") on the
+  // domain's axis-aligned lattice.
+  bool own_lattice = false;
+  geometry::Shape lattice_base;  // the shape before angle_deg and translate
+  double lattice_angle = 0.0;    // rad
+  std::array<double, 2> lattice_pivot{0.0, 0.0}, lattice_shift{0.0, 0.0};  // m
 };
 
 // A fluid probe (body empty: vx, vy, p interpolated at the point) or a material point of a
@@ -121,11 +130,18 @@ struct StillWaterAnalysisSpec {
 // Plane Poiseuille (or Couette) start-up between no-slip plates y = y0 and y0 + width (Morris
 // et al. 1997):
 // relative L2 error of the velocity against the series solution at t_transient and at the end.
+// The channel may be rotated: positions and velocities are taken in the channel frame
+// (x' along the plates, y' across), x' = R(-angle) (x - origin), and only particles with
+// x_from <= x' <= x_to count (a closed channel, whose ends hold the flow back; see
+// cases/poiseuille_rotated.toml). With the defaults the frame is the case's own.
 struct PoiseuilleAnalysisSpec {
-  double y0 = 0.0;             // m
+  double y0 = 0.0;             // m, in the channel frame
   double width = 0.0;          // m
   double t_transient = 0.0;    // s
   double wall_velocity = 0.0;  // m/s: > 0 for Couette (upper plate moving, no body force)
+  double angle = 0.0;          // rad: direction of the plates (x' axis) from the x axis
+  std::array<double, 2> origin{0.0, 0.0};      // m: the channel frame's origin
+  double x_from = -HUGE_VAL, x_to = HUGE_VAL;  // m: the measurement window along x'
 };
 
 // Kernel moments (17)-(18) with ghosts: along a vertical line at the end (Fig. 10, written to

@@ -460,14 +460,30 @@ void Simulation::write_moments_line(const fs::path& file) const {
 double Simulation::poiseuille_error() const {
   const auto& a = *case_.poiseuille;
   const double F = std::hypot(model_.gx, model_.gy);
+  // The channel frame: x' along the plates, y' across (the identity with the defaults).
+  const double cs = std::cos(a.angle), sn = std::sin(a.angle);
   double e2 = 0.0, r2 = 0.0;
+  std::size_t counted = 0;
   for (std::size_t i = 0; i < s_.n_owned; ++i) {
-    const double y = s_.y[i] - a.y0;
+    const double rx = s_.x[i] - a.origin[0], ry = s_.y[i] - a.origin[1];
+    const double xp = cs * rx + sn * ry;
+    if (xp < a.x_from || xp > a.x_to) continue;
+    ++counted;
+    const double y = -sn * rx + cs * ry - a.y0;
+    const double along = cs * s_.vx[i] + sn * s_.vy[i];
+    const double across = -sn * s_.vx[i] + cs * s_.vy[i];
     const double u = a.wall_velocity > 0.0
                          ? analysis::couette_velocity(y, t_, a.width, model_.nu, a.wall_velocity)
                          : analysis::poiseuille_velocity(y, t_, a.width, model_.nu, F);
-    e2 += (s_.vx[i] - u) * (s_.vx[i] - u) + s_.vy[i] * s_.vy[i];
+    e2 += (along - u) * (along - u) + across * across;
     r2 += u * u;
+  }
+  if (counted == 0) {
+    throw SimulationError(fmt::format(
+        "{}: [analysis.poiseuille] finds no fluid particle in its window x_from..x_to = "
+        "{:.6g}..{:.6g} m (channel frame, angle {:.6g} deg, origin "
+        "[{:.6g}, {:.6g}] m) at t = {:.6g} s; move the window or origin onto the channel",
+        case_.file, a.x_from, a.x_to, a.angle * 180.0 / M_PI, a.origin[0], a.origin[1], t_));
   }
   return std::sqrt(e2 / r2);
 }

@@ -43,34 +43,68 @@ FluidState make_initial_state(const Case& c) {
     s.m.push_back(rho * dx * dx);
     s.id.push_back(static_cast<std::int64_t>(s.id.size()));
   };
+  auto fill = [&](std::size_t r, double x, double y) {
+    const auto& reg = c.regions[r];
+    ++per_region[r];
+    switch (reg.initial) {
+      case InitialField::rest:
+        push(x, y, 0.0, 0.0, f.p0);
+        break;
+      case InitialField::uniform:
+        push(x, y, reg.velocity[0], reg.velocity[1], f.p0);
+        break;
+      case InitialField::taylor_green: {
+        const TaylorGreenField tg{reg.U, 2.0 * M_PI / reg.wavelength, f.nu, f.rho0};
+        push(x, y, tg.u(x, y, 0.0), tg.v(x, y, 0.0), f.p0 + tg.p(x, y, 0.0));
+        break;
+      }
+      case InitialField::hydrostatic:
+        push(x, y, 0.0, 0.0, f.p0 - f.rho0 * f.body_force[1] * (reg.free_surface_y - y));
+        break;
+    }
+  };
+  auto excluded = [&](const FluidRegionSpec& reg, double x, double y) {
+    for (const auto& e : reg.exclude) {
+      if (e.contains(x, y)) return true;
+    }
+    return false;
+  };
   for (long j = 0; j < ny; ++j) {
     const double y = d.y_min + (static_cast<double>(j) + 0.5) * dx;
     for (long i = 0; i < nx; ++i) {
       const double x = d.x_min + (static_cast<double>(i) + 0.5) * dx;
       for (std::size_t r = 0; r < c.regions.size(); ++r) {
         const auto& reg = c.regions[r];
-        if (!reg.shape.contains(x, y)) continue;
-        bool excluded = false;
-        for (const auto& e : reg.exclude) excluded = excluded || e.contains(x, y);
-        if (excluded) continue;
-        ++per_region[r];
-        switch (reg.initial) {
-          case InitialField::rest:
-            push(x, y, 0.0, 0.0, f.p0);
-            break;
-          case InitialField::uniform:
-            push(x, y, reg.velocity[0], reg.velocity[1], f.p0);
-            break;
-          case InitialField::taylor_green: {
-            const TaylorGreenField tg{reg.U, 2.0 * M_PI / reg.wavelength, f.nu, f.rho0};
-            push(x, y, tg.u(x, y, 0.0), tg.v(x, y, 0.0), f.p0 + tg.p(x, y, 0.0));
-            break;
-          }
-          case InitialField::hydrostatic:
-            push(x, y, 0.0, 0.0, f.p0 - f.rho0 * f.body_force[1] * (reg.free_surface_y - y));
-            break;
-        }
+        if (!reg.shape.contains(x, y) || excluded(reg, x, y)) continue;
+        // The first region holding the point owns it; one with its own lattice fills below.
+        if (!reg.own_lattice) fill(r, x, y);
         break;
+      }
+    }
+  }
+  // Regions on their own lattice: points (i + 1/2) dx from the unplaced shape's lower-left
+  // corner, placed like the shape. A point inside an earlier region is that region's.
+  for (std::size_t r = 0; r < c.regions.size(); ++r) {
+    const auto& reg = c.regions[r];
+    if (!reg.own_lattice) continue;
+    const auto box = reg.lattice_base.bounding_box();
+    const auto mx = static_cast<long>(std::floor((box.x_max - box.x_min) / dx + 1e-9));
+    const auto my = static_cast<long>(std::floor((box.y_max - box.y_min) / dx + 1e-9));
+    const double cs = std::cos(reg.lattice_angle), sn = std::sin(reg.lattice_angle);
+    for (long j = 0; j < my; ++j) {
+      const double v = box.y_min + (static_cast<double>(j) + 0.5) * dx;
+      for (long i = 0; i < mx; ++i) {
+        const double u = box.x_min + (static_cast<double>(i) + 0.5) * dx;
+        if (!reg.lattice_base.contains(u, v)) continue;
+        const double du = u - reg.lattice_pivot[0], dv = v - reg.lattice_pivot[1];
+        const double x = reg.lattice_pivot[0] + cs * du - sn * dv + reg.lattice_shift[0];
+        const double y = reg.lattice_pivot[1] + sn * du + cs * dv + reg.lattice_shift[1];
+        if (excluded(reg, x, y)) continue;
+        bool earlier = false;
+        for (std::size_t q = 0; q < r && !earlier; ++q) {
+          earlier = c.regions[q].shape.contains(x, y) && !excluded(c.regions[q], x, y);
+        }
+        if (!earlier) fill(r, x, y);
       }
     }
   }

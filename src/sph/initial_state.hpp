@@ -7,6 +7,7 @@
 namespace ghostfsi::sph {
 
 // Particles at x_min + (i + 1/2) dx; a lattice point belongs to the first region that holds it.
+// A region with lattice = "shape" is filled on its own lattice, carried with its rotation.
 // Throws CaseError naming a region that received no particle.
 FluidState make_initial_state(const Case& c);
 

@@ -159,9 +159,31 @@ TEST(CaseValidation, SyntaxErrorHasLine) {
   EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
 }
 
+TEST(CaseValidation, RegionLatticeIsAChoice) {
+  const auto e = error_of(std::string(base) + "lattice = \"rotated\"\n");  // in the region
+  EXPECT_NE(e.find("fluid.region[0].lattice"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"shape\""), std::string::npos) << e;
+}
+
+// [analysis.poiseuille]'s channel frame: a typed angle and origin, and a non-empty window.
+TEST(CaseValidation, PoiseuilleWindowMustBeNonEmpty) {
+  const std::string a =
+      std::string(base) + "[analysis.poiseuille]\nwidth = 1.0\nt_transient = 0.05\n";
+  EXPECT_EQ(error_of(a + "angle = 30.0\norigin = [0.0, 0.0]\nx_from = 0.2\nx_to = 0.8\n"), "");
+  auto e = error_of(a + "x_from = 0.8\nx_to = 0.2\n");
+  EXPECT_NE(e.find("analysis.poiseuille.x_to"), std::string::npos) << e;
+  EXPECT_NE(e.find("non-empty"), std::string::npos) << e;
+  e = error_of(a + "angle = \"30\"\n");
+  EXPECT_NE(e.find("analysis.poiseuille.angle"), std::string::npos) << e;
+  EXPECT_NE(e.find("degrees"), std::string::npos) << e;
+  e = error_of(a + "origin = [0.0]\n");
+  EXPECT_NE(e.find("analysis.poiseuille.origin"), std::string::npos) << e;
+}
+
 TEST(CaseValidation, RepositoryCasesAreValid) {
-  for (const char* name : {"taylor_green", "still_water", "still_water_44", "poiseuille", "couette",
-                           "turek_hron_csm1", "turek_hron_csm3"}) {
+  for (const char* name :
+       {"taylor_green", "still_water", "still_water_44", "poiseuille", "couette",
+        "poiseuille_rotated", "poiseuille_closed", "turek_hron_csm1", "turek_hron_csm3"}) {
     EXPECT_NO_THROW(
         ghostfsi::load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/" + name + ".toml"))
         << name;
