@@ -13,7 +13,8 @@
 //     turek_hron_bar: nx, ny
 //     ring:           center = [x, y], r_in, r_out, n_theta, n_r
 //     channel_wall:   p0 = [x, y], p1 = [x, y], thickness, n_along, n_across (wall on the
-//                     right of p0 -> p1)
+//                     right of p0 -> p1); or, instead of n_along, segment_min, segment_max (m)
+//                     and seed: elements of pseudo-random lengths (fem::random_cuts)
 //     gmsh:           file (relative to the case file), format 2.2 or 4.1 ASCII
 //   material = "saint_venant_kirchhoff"   # | neo_hookean | linear_elastic (deformable)
 //   rho = 1000.0; E = 1.4e6; nu = 0.4
