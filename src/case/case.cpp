@@ -349,6 +349,17 @@ Case load_case(const CaseDocument& doc) {
                                      "than x_from = {} m",
                                      a.x_to, a.x_from));
       }
+      // The series solution drives the flow along the plates only: a body force with a part
+      // across them (a wrong angle, most likely) would be compared against the wrong flow.
+      const auto& g = c.fluid.body_force;
+      const double g_across = -std::sin(a.angle) * g[0] + std::cos(a.angle) * g[1];
+      if (std::abs(g_across) > 1e-9 * std::hypot(g[0], g[1])) {
+        pa->fail(pa->has("angle") ? "angle" : "width",
+                 fmt::format("fluid.body_force [{}, {}] m/s^2 has a part {:.6g} m/s^2 across "
+                             "plates at angle = {} deg; give the channel's direction as angle "
+                             "(degrees) or a body force along it",
+                             g[0], g[1], g_across, a.angle / deg));
+      }
       if (c.poiseuille) pa->fail("width", "give either a poiseuille or a couette analysis");
       c.poiseuille = a;
     }

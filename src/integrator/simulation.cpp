@@ -459,9 +459,10 @@ void Simulation::write_moments_line(const fs::path& file) const {
 
 double Simulation::poiseuille_error() const {
   const auto& a = *case_.poiseuille;
-  const double F = std::hypot(model_.gx, model_.gy);
-  // The channel frame: x' along the plates, y' across (the identity with the defaults).
+  // The channel frame: x' along the plates, y' across (the identity with the defaults); the
+  // body force lies along x' (checked when the case is read).
   const double cs = std::cos(a.angle), sn = std::sin(a.angle);
+  const double F = cs * model_.gx + sn * model_.gy;
   double e2 = 0.0, r2 = 0.0;
   std::size_t counted = 0;
   for (std::size_t i = 0; i < s_.n_owned; ++i) {

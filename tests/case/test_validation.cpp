@@ -180,6 +180,16 @@ TEST(CaseValidation, PoiseuilleWindowMustBeNonEmpty) {
   EXPECT_NE(e.find("analysis.poiseuille.origin"), std::string::npos) << e;
 }
 
+// The series solution is for a body force along the plates; one across them is a wrong angle.
+TEST(CaseValidation, PoiseuilleBodyForceMustLieAlongThePlates) {
+  const std::string a = replace(base, "nu = 1e-3", "nu = 1e-3\nbody_force = [1.0, 0.0]") +
+                        "[analysis.poiseuille]\nwidth = 1.0\nt_transient = 0.05\n";
+  EXPECT_EQ(error_of(a), "");
+  const auto e = error_of(a + "angle = 30.0\n");
+  EXPECT_NE(e.find("analysis.poiseuille.angle"), std::string::npos) << e;
+  EXPECT_NE(e.find("across"), std::string::npos) << e;
+}
+
 TEST(CaseValidation, RepositoryCasesAreValid) {
   for (const char* name :
        {"taylor_green", "still_water", "still_water_44", "poiseuille", "couette",
