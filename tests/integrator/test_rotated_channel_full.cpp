@@ -1,5 +1,5 @@
-// Issue 4 at full resolution (label validation, about 3.5 CPU minutes on one core): the repository's
-// cases/poiseuille_rotated.toml (30 deg, random elements 0.3-3 dx) against
+// Issue 4 at full resolution (label validation, about 3.5 CPU minutes on one core): the
+// repository's cases/poiseuille_rotated.toml (30 deg, random elements 0.3-3 dx) against
 // cases/poiseuille_closed.toml (along x, one element per dx), 40 particles across, to 0.5 s.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
