@@ -13,7 +13,8 @@
 //     turek_hron_bar: nx, ny
 //     ring:           center = [x, y], r_in, r_out, n_theta, n_r
 //     channel_wall:   p0 = [x, y], p1 = [x, y], thickness, n_along, n_across (wall on the
-//                     right of p0 -> p1)
+//                     right of p0 -> p1); or, instead of n_along, segment_min, segment_max (m)
+//                     and seed: elements of pseudo-random lengths (fem::random_cuts)
 //     naca:           code = "5515" (or camber, camber_position, thickness_ratio as fractions
 //                     of the chord), chord, leading_edge = [x, y], angle_of_attack_deg (0,
 //                     nose up for a flow in +x, about the leading edge), element_size (m,
