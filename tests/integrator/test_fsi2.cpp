@@ -1,7 +1,9 @@
-// The coupled Turek-Hron FSI2 scene at dx = 0.01 through the start-up window where a lagged
-// coupling went unstable (the bar's thickness modes grew e-fold every 0.01 s and an element
-// turned inside out at t = 0.36-0.43 s): it must stay stable, keep (27) to round-off in every
-// evaluation, and no fluid particle may be found inside a body.
+// The coupled Turek-Hron FSI2 scene at dx = 0.01 through the start-up window where the
+// coupling went unstable: the staggered scheme inverted an element at t = 0.36-0.43 s; the
+// synchronised one at the fluid's usual step (cfl_acoustic 0.25) had the bar's surface nodes at
+// 0.42-0.67 m/s by t = 1 s; the case's step (0.125) keeps them at 0.013 m/s. It must stay
+// stable, keep (27) to round-off in every evaluation, and no fluid particle may be found
+// inside a body.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,7 +20,7 @@ namespace {
 
 TEST(TurekHronFsi2, CoarseStartUpIsStableConservesMomentumAndKeepsFluidOutOfBodies) {
   Simulation sim(load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/turek_hron_fsi2.toml",
-                                {"fluid.dx=0.01", "time.t_end=0.6", "analysis.flux_t_from=0.3"}));
+                                {"fluid.dx=0.01", "time.t_end=1.0", "analysis.flux_t_from=0.5"}));
   sim.initialise();
   double node_speed_max = 0.0;
   std::int64_t inside = 0;
@@ -36,8 +38,8 @@ TEST(TurekHronFsi2, CoarseStartUpIsStableConservesMomentumAndKeepsFluidOutOfBodi
   sim.add_analysis(s);
   // Round-off of sums over 12 000 particles and 1300 segments: 1e-12 of sum m |a - g|.
   EXPECT_LT(std::get<double>(*s.find("momentum_residual_max")), 1e-12);
-  // The inflow is 0.19 m/s at t = 0.6 s; the unstable scheme had nodes at 0.4 m/s by 0.36 s.
-  // A stable bar moves its nodes at a fraction of the flow speed.
+  // The inflow's mean is 0.5 m/s at t = 1 s; a stable bar's nodes move at a few per cent of
+  // it (measured 0.013 m/s), the unstable ones at 0.4 m/s and more.
   EXPECT_LT(node_speed_max, 0.1);
   EXPECT_EQ(inside, 0);
 }
