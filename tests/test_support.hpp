@@ -19,6 +19,13 @@ inline Case taylor_green_case(const std::vector<std::string>& overrides) {
   return load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/taylor_green.toml", overrides);
 }
 
+// s with the first occurrence of `from` replaced by `to`; a test failure if there is none.
+inline std::string replace_once(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
 inline Case case_from_text(const std::string& text, const std::string& file = "test.toml") {
   return load_case(CaseDocument::from_text(text, file));
 }

@@ -52,25 +52,21 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
   return "";
 }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  return s.replace(p, from.size(), to);
-}
-
 TEST(CaseValidation, TheBaseCaseIsValid) {
   EXPECT_EQ(error_of(base), "");
 }
 
 TEST(CaseValidation, UnknownKeyNamesLineAndSuggestion) {
-  const auto e = error_of(replace(base, "rho0 = 1000.0", "rhoo = 1000.0"));
+  const auto e = error_of(ghostfsi::testing::replace_once(base, "rho0 = 1000.0", "rhoo = 1000.0"));
   // The missing rho0 is found first; with both present the typo itself is reported.
   EXPECT_NE(e.find("missing required key 'fluid.rho0'"), std::string::npos) << e;
-  const auto e2 = error_of(replace(base, "nu = 1e-3", "nu = 1e-3\nviscosity = 2.0"));
+  const auto e2 =
+      error_of(ghostfsi::testing::replace_once(base, "nu = 1e-3", "nu = 1e-3\nviscosity = 2.0"));
   EXPECT_NE(e2.find("box.toml:16:"), std::string::npos) << e2;
   EXPECT_NE(e2.find("unknown key 'fluid.viscosity'"), std::string::npos) << e2;
   EXPECT_NE(e2.find("Allowed in [fluid]"), std::string::npos) << e2;
-  const auto e3 = error_of(replace(base, "t_end = 0.1", "t_end = 0.1\ncfl_acustic = 0.2"));
+  const auto e3 = error_of(
+      ghostfsi::testing::replace_once(base, "t_end = 0.1", "t_end = 0.1\ncfl_acustic = 0.2"));
   EXPECT_NE(e3.find("did you mean 'time.cfl_acoustic'"), std::string::npos) << e3;
 }
 
@@ -80,44 +76,47 @@ TEST(CaseValidation, UnknownSection) {
 }
 
 TEST(CaseValidation, MissingKeyNamesSectionAndUnit) {
-  const auto e = error_of(replace(base, "dx = 0.05", ""));
+  const auto e = error_of(ghostfsi::testing::replace_once(base, "dx = 0.05", ""));
   EXPECT_NE(e.find("box.toml"), std::string::npos) << e;
   EXPECT_NE(e.find("missing required key 'fluid.dx'"), std::string::npos) << e;
   EXPECT_NE(e.find("particle spacing, m"), std::string::npos) << e;
 }
 
 TEST(CaseValidation, NegativeDensity) {
-  const auto e = error_of(replace(base, "rho0 = 1000.0", "rho0 = -1000.0"));
+  const auto e = error_of(ghostfsi::testing::replace_once(base, "rho0 = 1000.0", "rho0 = -1000.0"));
   EXPECT_NE(e.find("box.toml:14:"), std::string::npos) << e;
   EXPECT_NE(e.find("fluid.rho0"), std::string::npos) << e;
   EXPECT_NE(e.find("must be positive"), std::string::npos) << e;
 }
 
 TEST(CaseValidation, WrongTypeSaysWhatIsExpected) {
-  const auto e = error_of(replace(base, "c0 = 10.0", "c0 = \"10 m/s\""));
+  const auto e = error_of(ghostfsi::testing::replace_once(base, "c0 = 10.0", "c0 = \"10 m/s\""));
   EXPECT_NE(e.find("fluid.c0"), std::string::npos) << e;
   EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
   EXPECT_NE(e.find("m/s"), std::string::npos) << e;
 }
 
 TEST(CaseValidation, SpacingLargerThanDomain) {
-  const auto e = error_of(replace(base, "dx = 0.05", "dx = 2.0"));
+  const auto e = error_of(ghostfsi::testing::replace_once(base, "dx = 0.05", "dx = 2.0"));
   EXPECT_NE(e.find("box.toml:17:"), std::string::npos) << e;
   EXPECT_NE(e.find("is not smaller than the domain"), std::string::npos) << e;
 }
 
 TEST(CaseValidation, PeriodicBoxMustHoldWholeSpacings) {
-  const auto e = error_of(replace(base, "dx = 0.05", "dx = 0.03"));
+  const auto e = error_of(ghostfsi::testing::replace_once(base, "dx = 0.05", "dx = 0.03"));
   EXPECT_NE(e.find("not a whole number of spacings"), std::string::npos) << e;
 }
 
 TEST(CaseValidation, UnstableForcedTimeStep) {
   // Acoustic limit: 0.25 h / c0 = 0.25 * 0.065 / 10 = 1.6e-3 s.
-  const auto e = error_of(replace(base, "t_end = 0.1", "t_end = 0.1\ndt = 0.01"));
+  const auto e =
+      error_of(ghostfsi::testing::replace_once(base, "t_end = 0.1", "t_end = 0.1\ndt = 0.01"));
   EXPECT_NE(e.find("time.dt"), std::string::npos) << e;
   EXPECT_NE(e.find("unstable"), std::string::npos) << e;
   EXPECT_NE(e.find("acoustic 0.001625"), std::string::npos) << e;
-  EXPECT_EQ(error_of(replace(base, "t_end = 0.1", "t_end = 0.1\ndt = 0.001")), "");
+  EXPECT_EQ(
+      error_of(ghostfsi::testing::replace_once(base, "t_end = 0.1", "t_end = 0.1\ndt = 0.001")),
+      "");
 }
 
 TEST(CaseValidation, EmptyFluidRegion) {
@@ -135,7 +134,8 @@ TEST(CaseValidation, NoRegionAtAll) {
 }
 
 TEST(CaseValidation, ChoiceListsTheAllowedValues) {
-  const auto e = error_of(replace(base, "dx = 0.05", "dx = 0.05\nkernel = \"gaussian\""));
+  const auto e = error_of(
+      ghostfsi::testing::replace_once(base, "dx = 0.05", "dx = 0.05\nkernel = \"gaussian\""));
   EXPECT_NE(e.find("\"cubic_spline\", \"wendland_c2\""), std::string::npos) << e;
 }
 
@@ -154,7 +154,8 @@ TEST(CaseValidation, OverridesApplyAndAreNamedInErrors) {
 }
 
 TEST(CaseValidation, SyntaxErrorHasLine) {
-  const auto e = error_of(replace(base, "rho0 = 1000.0", "rho0 = = 1000.0"));
+  const auto e =
+      error_of(ghostfsi::testing::replace_once(base, "rho0 = 1000.0", "rho0 = = 1000.0"));
   EXPECT_NE(e.find("box.toml:14:"), std::string::npos) << e;
   EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
 }
@@ -182,8 +183,9 @@ TEST(CaseValidation, PoiseuilleWindowMustBeNonEmpty) {
 
 // The series solution is for a body force along the plates; one across them is a wrong angle.
 TEST(CaseValidation, PoiseuilleBodyForceMustLieAlongThePlates) {
-  const std::string a = replace(base, "nu = 1e-3", "nu = 1e-3\nbody_force = [1.0, 0.0]") +
-                        "[analysis.poiseuille]\nwidth = 1.0\nt_transient = 0.05\n";
+  const std::string a =
+      ghostfsi::testing::replace_once(base, "nu = 1e-3", "nu = 1e-3\nbody_force = [1.0, 0.0]") +
+      "[analysis.poiseuille]\nwidth = 1.0\nt_transient = 0.05\n";
   EXPECT_EQ(error_of(a), "");
   const auto e = error_of(a + "angle = 30.0\n");
   EXPECT_NE(e.find("analysis.poiseuille.angle"), std::string::npos) << e;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "../test_support.hpp"
 #include "case/case.hpp"
 #include "case/case_error.hpp"
 #include "case/reader.hpp"
@@ -384,12 +385,6 @@ std::string structure_error(const std::string& text) {
   return "";
 }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  return s.replace(p, from.size(), to);
-}
-
 TEST(NacaCase, BodyBuildsARigidStructureWithTheOutlineAsSegments) {
   const StructureSpec spec = parse_text(kBody);
   ASSERT_EQ(spec.bodies.size(), 1u);
@@ -403,35 +398,43 @@ TEST(NacaCase, BodyBuildsARigidStructureWithTheOutlineAsSegments) {
   const int mid = o.n_upper / 2;
   EXPECT_NEAR(std::hypot(m.x[2 * n + mid] - m.x[mid], m.y[2 * n + mid] - m.y[mid]), 0.04, 1e-12);
   // The same keys by numbers give the same mesh.
-  const StructureSpec by_numbers = parse_text(replace(
+  const StructureSpec by_numbers = parse_text(ghostfsi::testing::replace_once(
       kBody, "code = \"5515\"", "camber = 0.05\ncamber_position = 0.5\nthickness_ratio = 0.15"));
   EXPECT_EQ(by_numbers.bodies[0].mesh.x, m.x);
 }
 
 TEST(NacaCase, ErrorsNameTheKeyAndTheFix) {
-  EXPECT_NE(structure_error(replace(kBody, "wetted_group = \"wetted\"", "")).find("wetted_group"),
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "wetted_group = \"wetted\"", ""))
+                .find("wetted_group"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "code = \"5515\"", "code = \"5515\"\ncamber = 0.05"))
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "code = \"5515\"",
+                                                            "code = \"5515\"\ncamber = 0.05"))
                 .find("not both"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "\"5515\"", "\"55x5\"")).find("four digits"),
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "\"5515\"", "\"55x5\""))
+                .find("four digits"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "layers = 2", "layers = 2\nlayer_thickness = 0.1"))
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "layers = 2",
+                                                            "layers = 2\nlayer_thickness = 0.1"))
                 .find("layer_thickness"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "element_size = 0.02", "element_size = 0.5"))
+  EXPECT_NE(structure_error(
+                ghostfsi::testing::replace_once(kBody, "element_size = 0.02", "element_size = 0.5"))
                 .find("chord / 10"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "chord = 2.0", "chord = -2.0")).find("chord"),
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "chord = 2.0", "chord = -2.0"))
+                .find("chord"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "15.0", "95.0")).find("angle_of_attack_deg"),
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "15.0", "95.0"))
+                .find("angle_of_attack_deg"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "code = \"5515\"",
-                                    "camber = 0.05\nthickness_ratio = "
-                                    "0.15"))
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "code = \"5515\"",
+                                                            "camber = 0.05\nthickness_ratio = "
+                                                            "0.15"))
                 .find("camber_position"),
             std::string::npos);
-  EXPECT_NE(structure_error(replace(kBody, "layers = 2", "layers = 2\nspacing = \"even\""))
+  EXPECT_NE(structure_error(ghostfsi::testing::replace_once(kBody, "layers = 2",
+                                                            "layers = 2\nspacing = \"even\""))
                 .find("uniform"),
             std::string::npos);
 }
