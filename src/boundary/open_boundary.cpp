@@ -131,14 +131,15 @@ void OpenBoundaries::update(sph::FluidState& s, double t, double dt) {
         z = Zone::fluid;  // back upstream: the plane is crossed the other way
         if (count) counters_.mass_out -= s.m[i];
       }
-      if (z == Zone::outlet) {
-        if (x >= out_end) {
-          removed_[i] = 1;
-          any_removed = true;
-          continue;
-        }
-        s.rho[i] = rho_out_;
+      if (x >= out_end) {
+        // Past the buffer, whatever its zone: a particle that reached it outside the opening
+        // (sliding along a wall's face) has left the domain all the same.
+        if (z == Zone::fluid && count) counters_.mass_out += s.m[i];
+        removed_[i] = 1;
+        any_removed = true;
+        continue;
       }
+      if (z == Zone::outlet) s.rho[i] = rho_out_;
     }
     s.zone[i] = z;
   }
