@@ -10,6 +10,7 @@
 
 #include "case/case.hpp"
 #include "case/reader.hpp"
+#include "integrator/simulation.hpp"
 #include "sph/fluid_state.hpp"
 
 namespace ghostfsi::testing {
@@ -28,6 +29,21 @@ inline std::string replace_once(std::string s, const std::string& from, const st
 
 inline Case case_from_text(const std::string& text, const std::string& file = "test.toml") {
   return load_case(CaseDocument::from_text(text, file));
+}
+
+// Runs a channel scene to its end: the relative L2 velocity error against the Poiseuille or
+// Couette series at the first step at or after t_transient, and at the end.
+struct ChannelRunErrors {
+  double transient, final;
+};
+inline ChannelRunErrors run_channel_errors(Simulation& sim, double t_transient = 0.0225) {
+  sim.initialise();
+  double transient = -1.0;
+  while (!sim.finished()) {
+    sim.step();
+    if (transient < 0.0 && sim.time() >= t_transient) transient = sim.poiseuille_error();
+  }
+  return {transient, sim.poiseuille_error()};
 }
 
 // Two fluid states equal bit for bit (thread-count and restart determinism).

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "../test_support.hpp"
 #include "case/case.hpp"
 #include "case/reader.hpp"
 #include "integrator/simulation.hpp"
@@ -101,13 +102,8 @@ Errors run(double angle_deg, bool random_elements, const std::string& method) {
   const auto c = ghostfsi::load_case(ghostfsi::CaseDocument::from_text(
       channel_case(angle_deg, random_elements, method), "rotated_channel.toml"));
   ghostfsi::Simulation sim(c);
-  sim.initialise();
-  double transient = -1.0;
-  while (!sim.finished()) {
-    sim.step();
-    if (transient < 0.0 && sim.time() >= 0.0225) transient = sim.poiseuille_error();
-  }
-  return {transient, sim.poiseuille_error()};
+  const auto e = ghostfsi::testing::run_channel_errors(sim);
+  return {e.transient, e.final};
 }
 
 // Both wall methods work on the segments alone, so both must pass the bound.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_support.hpp"
 #include "case/case.hpp"
 #include "case/reader.hpp"
 #include "integrator/simulation.hpp"
@@ -22,13 +23,8 @@ struct ChannelErrors {
 ChannelErrors run_channel(const std::string& name) {
   auto c = ghostfsi::load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/" + name + ".toml");
   ghostfsi::Simulation sim(c);
-  sim.initialise();
-  double transient = -1.0;
-  while (!sim.finished()) {
-    sim.step();
-    if (transient < 0.0 && sim.time() >= 0.0225) transient = sim.poiseuille_error();
-  }
-  return {transient, sim.poiseuille_error(), sim.ghost_workspace().near_wall_particles};
+  const auto e = ghostfsi::testing::run_channel_errors(sim);
+  return {e.transient, e.final, sim.ghost_workspace().near_wall_particles};
 }
 
 // Issue 4's bound: below 1 % with 40 particles across, at t = 0.0225 s and at steady state.
