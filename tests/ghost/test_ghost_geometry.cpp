@@ -168,10 +168,8 @@ TEST(GhostSubdivision, ChildrenAreAtMostThreeQuartersAndConserveArea) {
     EXPECT_GE(a1.area / parent, 0.125);  // used by ghost_count_bound()
     EXPECT_GE(t.area / parent, 2.0 / kPi - 1e-12);
     EXPECT_NEAR((a1.area + a2.area + t.area) / parent, 1.0, 1e-14);
-    // The vertex form cancels for flat triangles; the closed form does not. Vertices rounded
-    // to eps R move the height R (1 - cos(phi/2)) ~ R phi^2 / 8 by about eps R: a relative
-    // error of 8 eps / phi^2 = 1.8e-15 / phi^2 in the vertex form.
-    EXPECT_NEAR(t.area / triangle_area(t.a, t.b, t.c), 1.0, 1e-14 + 1.8e-15 / (phi * phi));
+    // The vertex form cancels for flat triangles (eps / phi^2); the closed form does not.
+    EXPECT_NEAR(t.area / triangle_area(t.a, t.b, t.c), 1.0, 1e-14 + 1e-15 / (phi * phi));
   }
   EXPECT_LE(worst_tri, kMaxChildAreaFraction);
   EXPECT_LE(worst_arch, 0.19);

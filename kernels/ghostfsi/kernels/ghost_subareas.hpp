@@ -38,9 +38,6 @@ struct Subarea {
   Vec2 a, b, c;
   double theta1, phi;
   double area;
-  // Arch: sin and cos of phi/2, carried down the splits by half-angle formulas so that the
-  // split points and centroids need no trigonometric call (see split_arch).
-  double sin_half = 0.0, cos_half = 0.0;
 };
 
 inline constexpr int kSubdivisionStack = 64;
@@ -95,9 +92,7 @@ inline Subarea make_triangle(Vec2 a, Vec2 b, Vec2 c) {
 }
 
 inline Subarea make_arch(double R, double theta1, double phi, Vec2 q1, Vec2 q2) {
-  return {
-      ShapeKind::arch,    q1, q2, {0.0, 0.0}, theta1, phi, arch_area(R, phi), std::sin(0.5 * phi),
-      std::cos(0.5 * phi)};
+  return {ShapeKind::arch, q1, q2, {0.0, 0.0}, theta1, phi, arch_area(R, phi)};
 }
 
 inline Subarea make_arch(Vec2 xi, double R, double theta1, double phi) {
@@ -121,20 +116,9 @@ inline Vec2 arch_centroid(Vec2 xi, double R, double theta1, double phi) {
   return xi + arch_centroid_distance(R, phi) * unit_at(theta1 + 0.5 * phi);
 }
 
-// Below this cos(phi/2) (openings above 2 pi/3) the chord midpoint is too close to x_i to give
-// the bisector accurately, and the angle is used instead.
-inline constexpr double kBisectorFromChordMinCos = 0.5;
-
-// (21) for an arch shape: the chord midpoint lies on the bisector at R cos(phi/2) from x_i.
-inline Vec2 arch_centroid(const Subarea& s, Vec2 xi, double R) {
-  if (s.cos_half < kBisectorFromChordMinCos) return arch_centroid(xi, R, s.theta1, s.phi);
-  const double sh = s.sin_half;
-  const double d = 4.0 * R * sh * sh * sh / (3.0 * phi_minus_sin(s.phi));
-  return xi + (d / (R * s.cos_half)) * (0.5 * (s.a + s.b) - xi);
-}
-
 inline Vec2 shape_centroid(const Subarea& s, Vec2 xi, double R) {
-  return s.kind == ShapeKind::triangle ? triangle_centroid(s.a, s.b, s.c) : arch_centroid(s, xi, R);
+  return s.kind == ShapeKind::triangle ? triangle_centroid(s.a, s.b, s.c)
+                                       : arch_centroid(xi, R, s.theta1, s.phi);
 }
 
 // The piece's subarea as fundamental shapes: up to two triangles of the quadrilateral
@@ -179,22 +163,13 @@ inline void split_triangle(const Subarea& t, Subarea& c1, Subarea& c2) {
 }
 
 // Fig. 4(b): two arches of half the opening and the chord triangle Q1 Qm Q2 between them.
-// The children's half-angle phi/4 from the parent's phi/2 without cancellation:
-// cos(phi/4) = sqrt((1 + cos(phi/2)) / 2), sin(phi/4) = sin(phi/2) / (2 cos(phi/4)); the chord
-// triangle R^2 sin(phi/2) 2 sin^2(phi/4) follows, and Q_m is the chord midpoint pushed out to
-// the circle (it lies at R cos(phi/2) from x_i on the bisector).
 inline void split_arch(const Subarea& s, Vec2 xi, double R, Subarea& a1, Subarea& a2, Subarea& t) {
   const double half = 0.5 * s.phi;
   const double theta_m = s.theta1 + half;
-  const double c4 = std::sqrt(0.5 * (1.0 + s.cos_half));
-  const double s4 = s.sin_half / (2.0 * c4);
-  const Vec2 qm = s.cos_half < kBisectorFromChordMinCos
-                      ? xi + R * unit_at(theta_m)
-                      : xi + (1.0 / s.cos_half) * (0.5 * (s.a + s.b) - xi);
-  const double child_area = arch_area(R, half);
-  a1 = {ShapeKind::arch, s.a, qm, {0.0, 0.0}, s.theta1, half, child_area, s4, c4};
-  a2 = {ShapeKind::arch, qm, s.b, {0.0, 0.0}, theta_m, half, child_area, s4, c4};
-  t = {ShapeKind::triangle, s.a, qm, s.b, 0.0, 0.0, R * R * s.sin_half * 2.0 * s4 * s4};
+  const Vec2 qm = xi + R * unit_at(theta_m);
+  a1 = make_arch(R, s.theta1, half, s.a, qm);
+  a2 = make_arch(R, theta_m, half, qm, s.b);
+  t = {ShapeKind::triangle, s.a, qm, s.b, 0.0, 0.0, chord_triangle_area(R, s.phi)};
 }
 
 // Splits the roots until every shape is at most a_cr and hands each final shape to
