@@ -103,4 +103,23 @@ Oscillation analyse_steady(const std::vector<double>& t, const std::vector<doubl
   return o;
 }
 
+std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& s,
+                                   double width) {
+  std::vector<double> out(s.size());
+  const double half = 0.5 * width;
+  std::size_t lo = 0, hi = 0;  // window [lo, hi) around sample k
+  double sum = 0.0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    while (hi < s.size() && t[hi] <= t[k] + half) sum += s[hi++];
+    while (t[lo] < t[k] - half) sum -= s[lo++];
+    out[k] = sum / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
+double box_filter_gain(double frequency, double width) {
+  const double x = M_PI * frequency * width;
+  return x < 1e-8 ? 1.0 : std::sin(x) / x;
+}
+
 }  // namespace ghostfsi::analysis

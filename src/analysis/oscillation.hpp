@@ -30,6 +30,13 @@ struct Oscillation {
     double t_from = -std::numeric_limits<double>::infinity(),
     double t_to = std::numeric_limits<double>::infinity(), int periods = 1);
 
+// Centred moving average over a time window `width` (samples within width/2 either side),
+// to take particle noise off a force signal before analyse_oscillation. A sine of frequency f
+// comes out scaled by box_filter_gain(f, width) = sin(pi f w) / (pi f w).
+[[nodiscard]] std::vector<double> moving_average(const std::vector<double>& t,
+                                                 const std::vector<double>& s, double width);
+[[nodiscard]] double box_filter_gain(double frequency, double width);
+
 // A signal that should be steady: the trapezoidal time average over t_from <= t <= t_to, and
 // half its range as the amplitude; frequency NaN, periods 0; ok with two samples or more.
 [[nodiscard]] Oscillation analyse_steady(const std::vector<double>& t, const std::vector<double>& s,

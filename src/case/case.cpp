@@ -489,6 +489,7 @@ Case load_case(const CaseDocument& doc) {
           "periods", 1, "whole periods analysed at the window end; 0 = a steady signal");
       if (periods < 0) o.fail("periods", "must be at least 1, or 0 for a steady signal");
       a.periods = static_cast<int>(periods);
+      a.smooth = o.non_negative_or("smooth", 0.0, "moving-average window before the analysis, s");
       c.oscillations.push_back(a);
     }
     for (const auto& f : analysis->tables("final")) {

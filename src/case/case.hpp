@@ -94,6 +94,10 @@ struct OscillationAnalysisSpec {
   // 0: a steady signal: NAME_mean is the time average over the window, NAME_amplitude half
   // its range (how far from steady it still is), NAME_frequency_hz NaN.
   int periods = 1;
+  // > 0: the signal is first averaged over this time window (s), and the amplitude divided by
+  // the window's gain at the measured frequency (analysis/oscillation.hpp): for force signals
+  // with particle noise.
+  double smooth = 0.0;
 };
 
 // The last value of a probes.csv column: summary key NAME.

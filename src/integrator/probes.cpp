@@ -59,10 +59,13 @@ void ProbeRecorder::add_analysis(io::Summary& summary) const {
   const std::vector<double> t = series(0);
   for (std::size_t k = 0; k < case_.oscillations.size(); ++k) {
     const auto& a = case_.oscillations[k];
-    const auto s = series(column(a.signal, ""));
+    auto s = series(column(a.signal, ""));
+    if (a.smooth > 0.0) s = analysis::moving_average(t, s, a.smooth);
     const double to = a.t_to > 0.0 ? a.t_to : std::numeric_limits<double>::infinity();
-    const auto o = a.periods > 0 ? analysis::analyse_oscillation(t, s, a.t_from, to, a.periods)
-                                 : analysis::analyse_steady(t, s, a.t_from, to);
+    auto o = a.periods > 0 ? analysis::analyse_oscillation(t, s, a.t_from, to, a.periods)
+                           : analysis::analyse_steady(t, s, a.t_from, to);
+    if (a.smooth > 0.0 && a.periods > 0 && o.ok)
+      o.amplitude /= analysis::box_filter_gain(o.frequency, a.smooth);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     summary.set(a.name + "_mean", o.ok ? o.mean : nan);
     summary.set(a.name + "_amplitude", o.ok ? o.amplitude : nan);

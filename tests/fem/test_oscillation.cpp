@@ -56,5 +56,26 @@ TEST(Oscillation, TooShortIsNotOk) {
   EXPECT_FALSE(analyse_oscillation(t, s).ok);
 }
 
+// A force signal with particle noise: a 2 Hz sine of amplitude 1 under a 150 Hz wiggle of
+// amplitude 0.5 (the hysteresis of analyse_oscillation counts its crossings as periods).
+// Averaged over 0.05 s the wiggle is down to 0.5 x |sin(7.5 pi)| / 7.5 pi = 2 %, and the
+// sine's gain 0.984 is divided out.
+TEST(Oscillation, MovingAverageTakesTheNoiseOffAndKeepsTheAmplitude) {
+  std::vector<double> t, s;
+  for (int k = 0; k <= 10000; ++k) {
+    t.push_back(1e-3 * k);
+    s.push_back(0.3 + std::sin(2 * M_PI * 2.0 * t.back()) +
+                0.5 * std::sin(2 * M_PI * 150.0 * t.back() + 0.3));
+  }
+  const Oscillation raw = analyse_oscillation(t, s, 5.0, 10.0, 2);
+  EXPECT_FALSE(raw.ok && std::fabs(raw.frequency - 2.0) < 0.1);
+  const auto smooth = moving_average(t, s, 0.05);
+  const Oscillation o = analyse_oscillation(t, smooth, 5.0, 10.0, 2);
+  ASSERT_TRUE(o.ok);
+  EXPECT_NEAR(o.frequency, 2.0, 0.01);
+  EXPECT_NEAR(o.mean, 0.3, 0.02);
+  EXPECT_NEAR(o.amplitude / box_filter_gain(o.frequency, 0.05), 1.0, 0.02);
+}
+
 }  // namespace
 }  // namespace ghostfsi::analysis
