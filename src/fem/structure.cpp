@@ -143,25 +143,32 @@ double Structure::critical_dt() const {
   return safety_ * dt;
 }
 
-void Structure::advance(double dt, double t) {
-  begin_step(dt, t);
-  end_step();
-}
-
-void Structure::begin_step(double dt, double t) {
+// Checks dt, places a rigid-only scene at t + dt (returning 0), or returns the sub-step count.
+int Structure::substeps_for(double dt, double t) {
   if (!(dt > 0.0)) throw std::invalid_argument("structure: advance needs dt > 0");
   pending_h_ = 0.0;
   if (!has_deformable()) {
     place_prescribed(t + dt);
     last_substeps_ = 0;
-    return;
+    return 0;
   }
-  const int n = std::max(1, static_cast<int>(std::ceil(dt / critical_dt() - 1e-12)));
+  last_substeps_ = std::max(1, static_cast<int>(std::ceil(dt / critical_dt() - 1e-12)));
+  return last_substeps_;
+}
+
+void Structure::advance(double dt, double t) {
+  // All sub-steps whole: no prediction for a coupled evaluation in between.
+  const int n = substeps_for(dt, t);
+  for (int k = 0; k < n; ++k) substep(dt / n, t + k * (dt / n));
+}
+
+void Structure::begin_step(double dt, double t) {
+  const int n = substeps_for(dt, t);
+  if (n == 0) return;
   const double h = dt / n;
   for (int k = 0; k + 1 < n; ++k) substep(h, t + k * h);
   kick_drift(h, t + (n - 1) * h);
   pending_h_ = h;
-  last_substeps_ = n;
   // Until end_step the nodes show their velocity at t + dt as predicted with the forces of t
   // (what the fluid's own evaluation extrapolates to); the half-step velocity is kept aside.
   vx_half_ = vx_;

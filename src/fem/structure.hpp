@@ -28,8 +28,8 @@ class Structure {
   // sub-steps but the last in full and the last up to its drift (half kick with the current
   // external forces, drift to t + dt, internal forces there); the caller then sets the
   // external forces at t + dt (the fluid evaluated against the moved walls) and end_step
-  // gives the last half kick with them. advance() = begin_step() + end_step(). Between the
-  // two, vx() and vy() are the velocities at t + dt predicted with the old external forces.
+  // gives the last half kick with them. advance() gives the same state without the split. Between
+  // the two, vx() and vy() are the velocities at t + dt predicted with the old external forces.
   void begin_step(double dt, double t);
   void end_step();
 
@@ -111,6 +111,7 @@ class Structure {
     std::array<int, 4> nodes;
     std::array<double, 4> N;
   };
+  int substeps_for(double dt, double t);
   void substep(double h, double t);
   void kick_drift(double h, double t);  // first half kick and drift of a sub-step
   void final_kick(double h);            // its second half kick
@@ -133,7 +134,7 @@ class Structure {
   std::array<double, 2> gravity_;
   long passes_ = 0;
   int last_substeps_ = 0;
-  double pending_h_ = 0.0;  // the sub-step begin_step left open for end_step
+  double pending_h_ = 0.0;                 // the sub-step begin_step left open for end_step
   std::vector<double> vx_half_, vy_half_;  // its half-step velocities
 };
 

@@ -434,9 +434,7 @@ void Simulation::save_checkpoint(const fs::path& file) const {
         [&](const char* name, double v) { f.write_attribute(name, v); });
     if (structure_) f.write("structure_state", structure_->state());
     if (open_.active()) {
-      std::vector<std::int64_t> zone(s_.size());
-      for (std::size_t i = 0; i < zone.size(); ++i) zone[i] = static_cast<std::int64_t>(s_.zone[i]);
-      f.write("zone", zone);
+      f.write("zone", s_.zone_codes(s_.size()));
       const auto& oc = open_.counters();
       f.write("open_boundary_mass",
               std::vector<double>{oc.mass_in, oc.mass_out, oc.mass_lost, oc.flux_in_integral,

@@ -88,9 +88,7 @@ void FieldWriter::write(const sph::FluidState& s, const fem::Structure* structur
     f.write("rho", head(s.rho));
     f.write("p", head(s.p));
     f.write("id", std::vector<std::int64_t>(s.id.begin(), s.id.begin() + n));
-    std::vector<std::int64_t> zone(n);  // 0 fluid, 1 inlet buffer, 2 outlet buffer
-    for (std::size_t i = 0; i < n; ++i) zone[i] = static_cast<std::int64_t>(s.zone[i]);
-    f.write("zone", zone);
+    f.write("zone", s.zone_codes(n));  // 0 fluid, 1 inlet buffer, 2 outlet buffer
     f.write_attribute("time", t);
     f.write_attribute("step", static_cast<std::int64_t>(step));
     f.write_attribute("units", std::string("SI: m, m/s, kg/m^3, Pa"));

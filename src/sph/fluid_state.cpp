@@ -18,6 +18,12 @@ std::size_t FluidState::push_copy(std::size_t i) {
   return size() - 1;
 }
 
+std::vector<std::int64_t> FluidState::zone_codes(std::size_t n) const {
+  std::vector<std::int64_t> codes(n);
+  for (std::size_t i = 0; i < n; ++i) codes[i] = static_cast<std::int64_t>(zone[i]);
+  return codes;
+}
+
 void FluidState::remove_flagged(const std::vector<std::uint8_t>& flag) {
   for_each_array([&flag](auto& a) {
     std::size_t w = 0;

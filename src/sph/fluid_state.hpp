@@ -35,6 +35,8 @@ struct FluidState {
   void permute(const std::vector<std::uint32_t>& order, FluidState& scratch);
   // Appends a copy of particle i (the caller then sets what differs) and returns its index.
   std::size_t push_copy(std::size_t i);
+  // The zone of each of the first n particles as integers (0 fluid, 1 inlet, 2 outlet), for files.
+  [[nodiscard]] std::vector<std::int64_t> zone_codes(std::size_t n) const;
   // Removes the particles whose flag is set, keeping the others in order.
   void remove_flagged(const std::vector<std::uint8_t>& flag);
 
