@@ -318,6 +318,12 @@ void parse_forces(const Table& root, Case& c) {
       }
       if (!known) f.fail("bodies", fmt::format("'{}' is not a wetted [[structure.body]]", b));
     }
+    if (const auto co = f.table("coefficient")) {
+      const double rho = co->positive("density", "reference density rho, kg/m^3");
+      const double u = co->positive("velocity", "reference velocity U, m/s");
+      const double l = co->positive("length", "reference length L (the chord), m");
+      s.coefficient_scale = 2.0 / (rho * u * u * l);
+    }
     for (const auto& q : c.forces) {
       if (q.name == s.name) f.fail("name", fmt::format("force name '{}' is used twice", s.name));
     }
@@ -490,6 +496,14 @@ Case load_case(const CaseDocument& doc) {
       if (periods < 0) o.fail("periods", "must be at least 1, or 0 for a steady signal");
       a.periods = static_cast<int>(periods);
       a.smooth = o.non_negative_or("smooth", 0.0, "moving-average window before the analysis, s");
+      if (const auto st = o.table("strouhal")) {
+        if (a.periods == 0) o.fail("strouhal", "a steady signal (periods = 0) has no frequency");
+        for (const auto& q : c.oscillations) {
+          if (q.strouhal_length > 0.0) o.fail("strouhal", "only one oscillation block may set it");
+        }
+        a.strouhal_length = st->positive("length", "reference length L of f L / U, m");
+        a.strouhal_velocity = st->positive("velocity", "reference velocity U of f L / U, m/s");
+      }
       c.oscillations.push_back(a);
     }
     for (const auto& f : analysis->tables("final")) {

@@ -98,6 +98,8 @@ struct OscillationAnalysisSpec {
   // the window's gain at the measured frequency (analysis/oscillation.hpp): for force signals
   // with particle noise.
   double smooth = 0.0;
+  // Both > 0: the summary key `strouhal` = f L / U of the measured frequency (one block only).
+  double strouhal_length = 0.0, strouhal_velocity = 0.0;  // m, m/s
 };
 
 // The last value of a probes.csv column: summary key NAME.
@@ -180,9 +182,12 @@ struct OutletSpec {
 
 // A force time series: the fluid's force on the named bodies, summed over their segments
 // (probes.csv columns NAME.fx, NAME.fy, N per m of depth).
+// With a `coefficient` table also NAME.cx, NAME.cy = F / (rho U^2 L / 2), e.g. cd and cl with
+// the chord as L.
 struct ForceSpec {
   std::string name;
   std::vector<std::string> bodies;
+  double coefficient_scale = 0.0;  // 1 / (rho U^2 L / 2) in m/N; 0: no coefficient columns
 };
 
 struct Case {

@@ -25,6 +25,8 @@ ProbeRecorder::ProbeRecorder(const Case& c, std::filesystem::path out_dir)
   }
   for (const auto& f : c.forces) {
     for (const char* q : {"fx", "fy"}) columns_.push_back(f.name + "." + q);
+    if (f.coefficient_scale > 0.0)
+      for (const char* q : {"cx", "cy"}) columns_.push_back(f.name + "." + q);
   }
   if (c.moments && c.moments->point) {
     for (const char* q : {"M0", "M1_z", "M0p_z", "M1p_zz"})
@@ -73,6 +75,8 @@ void ProbeRecorder::add_analysis(io::Summary& summary) const {
     summary.set(a.name + "_max", o.ok ? o.mean + o.amplitude : nan);
     summary.set(a.name + "_min", o.ok ? o.mean - o.amplitude : nan);
     summary.set(a.name + "_periods", static_cast<std::int64_t>(o.periods));
+    if (a.strouhal_length > 0.0)
+      summary.set("strouhal", o.ok ? o.frequency * a.strouhal_length / a.strouhal_velocity : nan);
   }
   for (const auto& f : case_.final_values) {
     const auto s = series(column(f.signal, ""));
@@ -123,6 +127,8 @@ void ProbeRecorder::sample_forces(const Simulation& sim) {
       sy += fy[k];
     }
     rows_.insert(rows_.end(), {sx, sy});
+    if (f.coefficient_scale > 0.0)
+      rows_.insert(rows_.end(), {sx * f.coefficient_scale, sy * f.coefficient_scale});
   }
 }
 

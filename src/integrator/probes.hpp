@@ -18,6 +18,7 @@ class ProbeRecorder {
   void sample(const Simulation& sim);
   void resume(std::vector<double> rows) { rows_ = std::move(rows); }
   [[nodiscard]] const std::vector<double>& rows() const { return rows_; }
+  [[nodiscard]] std::size_t num_columns() const { return columns_.size(); }
   [[nodiscard]] double last_time() const;
   void write() const;  // atomically rewrites probes.csv with every row so far
   // The oscillation and final-value metrics of the case, from the recorded columns.

@@ -1,0 +1,92 @@
+// [[force]] coefficient columns and the Strouhal number of [[analysis.oscillation]]: the
+// airfoil's cd, cl and St (issue 6) on scenes small enough for a unit test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "../test_support.hpp"
+#include "case/case_error.hpp"
+#include "integrator/probes.hpp"
+#include "integrator/simulation.hpp"
+#include "io/summary.hpp"
+
+namespace ghostfsi {
+namespace {
+
+// The still-water tank with the floor's force as coefficients on rho = 1000, U = 2, L = 4.
+std::string tank_with_floor_force(const std::string& more = "") {
+  std::ifstream in(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/still_water.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str() + R"(
+[[force]]
+name = "floor"
+bodies = ["bottom"]
+coefficient = { density = 1000.0, velocity = 2.0, length = 4.0 }
+)" + more;
+}
+
+TEST(ForceCoefficients, AreTheForceOverHalfRhoUSquaredL) {
+  const Case c = testing::case_from_text(tank_with_floor_force());
+  Simulation sim(c);
+  sim.initialise();
+  ProbeRecorder rec(c, ::testing::TempDir());
+  rec.sample(sim);
+  const auto& row = rec.rows();
+  const double fy = row[rec.column("floor.fy", "")];
+  const double q = 0.5 * 1000.0 * 2.0 * 2.0 * 4.0;  // N/m per unit coefficient
+  EXPECT_DOUBLE_EQ(row[rec.column("floor.cy", "")], fy / q);
+  EXPECT_DOUBLE_EQ(row[rec.column("floor.cx", "")], row[rec.column("floor.fx", "")] / q);
+  // The floor carries the water: rho g H L = 78 480 N/m downwards, less what the side walls'
+  // ghosts take near the corners, so within a few per cent.
+  EXPECT_NEAR(fy, -1000.0 * 9.81 * 2.0 * 4.0, 0.05 * 78480.0);
+}
+
+TEST(ForceCoefficients, StrouhalNumberIsTheFrequencyTimesLOverU) {
+  const Case c = testing::case_from_text(tank_with_floor_force(R"(
+[[analysis.oscillation]]
+name = "cl"
+signal = "floor.cy"
+periods = 2
+strouhal = { length = 2.0, velocity = 0.15 }
+)"));
+  ProbeRecorder rec(c, ::testing::TempDir());
+  // A synthetic cl = 0.8 + 0.1 sin(2 pi f t) at f = 0.0405 Hz (St = 0.54), sampled at 1 s.
+  const std::size_t cols = rec.num_columns(), cy = rec.column("floor.cy", "");
+  const double f = 0.0405;
+  std::vector<double> rows;
+  for (int k = 0; k <= 200; ++k) {
+    std::vector<double> r(cols, 0.0);
+    r[0] = k;
+    r[cy] = 0.8 + 0.1 * std::sin(2.0 * M_PI * f * k);
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  rec.resume(rows);
+  io::Summary s;
+  rec.add_analysis(s);
+  EXPECT_NEAR(std::get<double>(*s.find("strouhal")), f * 2.0 / 0.15, 0.01 * 0.54);
+  EXPECT_NEAR(std::get<double>(*s.find("cl_mean")), 0.8, 0.005);
+  EXPECT_NEAR(std::get<double>(*s.find("cl_amplitude")), 0.1, 0.005);
+}
+
+TEST(ForceCoefficients, StrouhalOfASteadySignalIsACaseError) {
+  EXPECT_THROW(testing::case_from_text(tank_with_floor_force(R"(
+[[analysis.oscillation]]
+name = "cl"
+signal = "floor.cy"
+periods = 0
+strouhal = { length = 2.0, velocity = 0.15 }
+)")),
+               CaseError);
+  EXPECT_THROW(testing::case_from_text(testing::replace_once(tank_with_floor_force(),
+                                                             "velocity = 2.0", "velocity = -2.0")),
+               CaseError);
+}
+
+}  // namespace
+}  // namespace ghostfsi
