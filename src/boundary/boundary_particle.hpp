@@ -63,9 +63,34 @@ struct BoundarySums {
   double div = 0.0, sh_x = 0.0, sh_y = 0.0, sw = 0.0, sdw = 0.0;
 };
 
+// Acceleration of i due to k, (7) with (8)-(9), and of it the viscous term (9) alone.
+struct BoundaryAcceleration {
+  kernels::Vec2 total, viscous;
+};
+
+// Per near-wall particle: each candidate segment's acceleration of i (26), the sum over the
+// boundary particles it produced, and of it the viscous part, which the segment forces report
+// apart (lift and drag split into pressure and viscous parts).
+struct SegmentAccelerations {
+  double ax[kernels::kMaxCandidates], ay[kernels::kMaxCandidates];
+  double vx[kernels::kMaxCandidates], vy[kernels::kMaxCandidates];
+  void clear(int n) {
+    for (int s = 0; s < n; ++s) ax[s] = ay[s] = vx[s] = vy[s] = 0.0;
+  }
+  template <bool Viscous>
+  GHOSTFSI_FORCE_INLINE void add(int s, const BoundaryAcceleration& a) {
+    ax[s] += a.total.x;
+    ay[s] += a.total.y;
+    if constexpr (Viscous) {
+      vx[s] += a.viscous.x;
+      vy[s] += a.viscous.y;
+    }
+  }
+};
+
 // Acceleration of i due to k, (7) with (8)-(9), and k's terms in (6), (12) and (14).
 template <class Kernel, bool Viscous, bool ArtVisc, bool Shift>
-GHOSTFSI_FORCE_INLINE kernels::Vec2 add_boundary_particle(
+GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
     const Kernel& kernel, const sph::FluidModel& model, const NearWallParticle& pi,
     const BoundaryParticle& k, BoundarySums& sums, bool pressure_difference = false) {
   const double r = std::sqrt(k.r2);
@@ -84,11 +109,13 @@ GHOSTFSI_FORCE_INLINE kernels::Vec2 add_boundary_particle(
                                          dvx * k.dx + dvy * k.dy, k.r2);  // (8)
   }
   double ax = -k.m * fac * gx, ay = -k.m * fac * gy;
+  kernels::Vec2 visc{0.0, 0.0};
   if constexpr (Viscous) {
     const double kv =
         model.nu * k.m * (pi.inv_rho + 1.0 / k.rho) * k.r2 * F / (k.r2 + model.eta2);  // (9)
-    ax += kv * dvx;
-    ay += kv * dvy;
+    visc = {kv * dvx, kv * dvy};
+    ax += visc.x;
+    ay += visc.y;
   }
   if constexpr (Shift) {
     const double w = k.m * inv_r * inv_r * inv_r;  // (12) with m_k / m_i
@@ -98,24 +125,33 @@ GHOSTFSI_FORCE_INLINE kernels::Vec2 add_boundary_particle(
   const double wv = kernel.w(r) * k.vol;
   sums.sw += wv;
   sums.sdw += (pi.rho - k.rho) * wv;
-  return {ax, ay};
+  return {{ax, ay}, visc};
 }
 
 // (26)-(27): the force of each candidate segment on i is the sum over the boundary particles
-// it produced (seg_a*, per unit mass of i); i gets it, the segment gets -F in this thread's
-// buffer. Then i's other boundary sums are written.
-template <bool Shift>
+// it produced (acc, per unit mass of i); i gets it, the segment gets -F in thread tid's
+// buffers. Then i's other boundary sums are written.
+template <bool Viscous, bool Shift>
 GHOSTFSI_FORCE_INLINE void finish_near_wall_particle(
-    std::uint32_t i, const kernels::CandidateList& cands, const double* seg_ax,
-    const double* seg_ay, double mi, double rhoi, const BoundarySums& sums, double shift_factor,
-    const sph::PairOutputs& out, std::vector<double>& fx, std::vector<double>& fy,
-    GhostWorkspace& ws) {
+    std::uint32_t i, const kernels::CandidateList& cands, const SegmentAccelerations& acc,
+    double mi, double rhoi, const BoundarySums& sums, double shift_factor,
+    const sph::PairOutputs& out, int tid, GhostWorkspace& ws) {
   double acc_x = 0.0, acc_y = 0.0;
+  auto& fx = ws.fx[tid];
+  auto& fy = ws.fy[tid];
   for (int s = 0; s < cands.size(); ++s) {
-    acc_x += seg_ax[s];
-    acc_y += seg_ay[s];
-    fx[cands[s].id] -= mi * seg_ax[s];  // (27): -F to the segment
-    fy[cands[s].id] -= mi * seg_ay[s];
+    acc_x += acc.ax[s];
+    acc_y += acc.ay[s];
+    fx[cands[s].id] -= mi * acc.ax[s];  // (27): -F to the segment
+    fy[cands[s].id] -= mi * acc.ay[s];
+  }
+  if constexpr (Viscous) {
+    auto& vx = ws.viscous_fx[tid];
+    auto& vy = ws.viscous_fy[tid];
+    for (int s = 0; s < cands.size(); ++s) {
+      vx[cands[s].id] -= mi * acc.vx[s];
+      vy[cands[s].id] -= mi * acc.vy[s];
+    }
   }
   out.ax[i] += acc_x;
   out.ay[i] += acc_y;
@@ -130,21 +166,25 @@ GHOSTFSI_FORCE_INLINE void finish_near_wall_particle(
 
 // Every thread's buffer is cleared, also those a serial pass (few particles) leaves unused.
 inline void clear_segment_buffers(GhostWorkspace& ws) {
-  for (auto& v : ws.fx) std::fill(v.begin(), v.end(), 0.0);
-  for (auto& v : ws.fy) std::fill(v.begin(), v.end(), 0.0);
+  for (auto* buffers : {&ws.fx, &ws.fy, &ws.viscous_fx, &ws.viscous_fy})
+    for (auto& v : *buffers) std::fill(v.begin(), v.end(), 0.0);
 }
 
 // Reduces the per-thread segment forces in thread order: the same sum for the same threads.
 inline void reduce_segment_forces(GhostWorkspace& ws) {
   const std::size_t ns = ws.seg_fx.size();
   for (std::size_t s = 0; s < ns; ++s) {
-    double sx = 0.0, sy = 0.0;
+    double sx = 0.0, sy = 0.0, vx = 0.0, vy = 0.0;
     for (std::size_t t = 0; t < ws.fx.size(); ++t) {
       sx += ws.fx[t][s];
       sy += ws.fy[t][s];
+      vx += ws.viscous_fx[t][s];
+      vy += ws.viscous_fy[t][s];
     }
     ws.seg_fx[s] = sx;
     ws.seg_fy[s] = sy;
+    ws.seg_viscous_fx[s] = vx;
+    ws.seg_viscous_fy[s] = vy;
   }
 }
 

@@ -18,8 +18,12 @@ void GhostWorkspace::prepare(int threads, std::size_t segments, int ghost_capaci
   ghosts.assign(threads, std::vector<kernels::Ghost>(ghost_capacity));
   fx.assign(threads, std::vector<double>(segments, 0.0));
   fy.assign(threads, std::vector<double>(segments, 0.0));
+  viscous_fx.assign(threads, std::vector<double>(segments, 0.0));
+  viscous_fy.assign(threads, std::vector<double>(segments, 0.0));
   seg_fx.assign(segments, 0.0);
   seg_fy.assign(segments, 0.0);
+  seg_viscous_fx.assign(segments, 0.0);
+  seg_viscous_fy.assign(segments, 0.0);
 }
 
 namespace {
@@ -44,10 +48,8 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
   {
     const int tid = omp_get_thread_num();
     auto& buf = ws.ghosts[tid];
-    auto& fx = ws.fx[tid];
-    auto& fy = ws.fy[tid];
     kernels::CandidateList cands;
-    double seg_ax[kernels::kMaxCandidates], seg_ay[kernels::kMaxCandidates];
+    detail::SegmentAccelerations acc;
 #pragma omp for schedule(dynamic, 4)
     for (int c = 0; c < ncell; ++c) {
       if (!walls.near_wall(c) || grid.cell_begin(c) == grid.cell_end(c)) continue;
@@ -67,7 +69,7 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
         }
         ++near;
         made += static_cast<std::size_t>(sink.size);
-        for (int s = 0; s < cands.size(); ++s) seg_ax[s] = seg_ay[s] = 0.0;
+        acc.clear(cands.size());
         const detail::NearWallParticle pi{xi,       {in.vx[i], in.vy[i]}, in.rho[i],
                                           gin.p[i], in.p_over_rho2[i],    in.inv_rho[i]};
         detail::BoundarySums sums;
@@ -92,10 +94,10 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           const detail::BoundaryParticle bk{dx,     dy,   r2,    gs.rho * g.vol /* (24) */,
                                             gs.rho, gs.p, g.vol, vk};
           const double sw_before = sums.sw;
-          const kernels::Vec2 a = detail::add_boundary_particle<Kernel, Viscous, ArtVisc, Shift>(
-              kernel, model, pi, bk, sums, set.consistent_pressure);
-          seg_ax[g.segment] += a.x;  // (26): the segment's force is the sum over its ghosts
-          seg_ay[g.segment] += a.y;
+          // (26): the segment's force is the sum over its ghosts
+          acc.add<Viscous>(g.segment,
+                           detail::add_boundary_particle<Kernel, Viscous, ArtVisc, Shift>(
+                               kernel, model, pi, bk, sums, set.consistent_pressure));
           seg_w[g.segment] += sums.sw - sw_before;
         }
         if (set.consistent_pressure && sums.sw > 0.0) {
@@ -131,13 +133,12 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           const double cx = 2.0 * pi.p_over_rho2 * along * ux;
           const double cy = 2.0 * pi.p_over_rho2 * along * uy;
           for (int s = 0; s < cands.size(); ++s) {
-            seg_ax[s] += cx * seg_w[s] / sums.sw;
-            seg_ay[s] += cy * seg_w[s] / sums.sw;
+            acc.ax[s] += cx * seg_w[s] / sums.sw;
+            acc.ay[s] += cy * seg_w[s] / sums.sw;
           }
         }
-        detail::finish_near_wall_particle<Shift>(i, cands, seg_ax, seg_ay, in.m[i], pi.rho, sums,
-                                                 Shift ? gin.shift_factor[i] : 0.0, out, fx, fy,
-                                                 ws);
+        detail::finish_near_wall_particle<Viscous, Shift>(
+            i, cands, acc, in.m[i], pi.rho, sums, Shift ? gin.shift_factor[i] : 0.0, out, tid, ws);
       }
     }
   }

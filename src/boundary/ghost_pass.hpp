@@ -29,10 +29,12 @@ struct GhostSettings {
 
 // Per-thread storage, sized once per scene; the mirror pass uses all of it but the ghosts.
 struct GhostWorkspace {
-  std::vector<std::vector<kernels::Ghost>> ghosts;  // per thread
-  std::vector<std::vector<double>> fx, fy;          // per thread, per segment
-  std::vector<double> seg_fx, seg_fy;               // reduced: force of the fluid on segment
-  std::vector<double> filter_w, filter_dw;          // per particle: sum W V, sum (rho_i-rho_k) W V
+  std::vector<std::vector<kernels::Ghost>> ghosts;          // per thread
+  std::vector<std::vector<double>> fx, fy;                  // per thread, per segment
+  std::vector<std::vector<double>> viscous_fx, viscous_fy;  // of it the viscous term (9)
+  std::vector<double> seg_fx, seg_fy;                  // reduced: force of the fluid on segment
+  std::vector<double> seg_viscous_fx, seg_viscous_fy;  // reduced: its viscous part
+  std::vector<double> filter_w, filter_dw;  // per particle: sum W V, sum (rho_i-rho_k) W V
   std::size_t near_wall_particles = 0;
   std::size_t ghosts_made = 0;
   void prepare(int threads, std::size_t segments, int ghost_capacity);

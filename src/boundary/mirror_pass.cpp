@@ -120,12 +120,10 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
     if (static_cast<long>(grid.cell_end(ncell - 1)) > parallel::kMinParallelPairs)
   {
     const int tid = omp_get_thread_num();
-    auto& fx = ws.fx[tid];
-    auto& fy = ws.fy[tid];
     kernels::CandidateList cands;
     TangentList tangents;
     int tangent_of[kernels::kMaxCandidates];
-    double seg_ax[kernels::kMaxCandidates], seg_ay[kernels::kMaxCandidates];
+    detail::SegmentAccelerations acc;
 #pragma omp for schedule(dynamic, 4)
     for (int c = 0; c < ncell; ++c) {
       if (!walls.near_wall(c) || grid.cell_begin(c) == grid.cell_end(c)) continue;
@@ -143,7 +141,7 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
         if (cands.empty()) continue;
         ++near;
         boundary_tangents(cands, tangents, tangent_of);
-        for (int s = 0; s < cands.size(); ++s) seg_ax[s] = seg_ay[s] = 0.0;
+        acc.clear(cands.size());
         const detail::NearWallParticle pi{xi,       {in.vx[i], in.vy[i]}, in.rho[i],
                                           gin.p[i], in.p_over_rho2[i],    in.inv_rho[i]};
         detail::BoundarySums sums;
@@ -166,10 +164,10 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           const double mj = in.m[j];
           const detail::BoundaryParticle bk{dx,     dy,   dx * dx + dy * dy, mj,
                                             st.rho, st.p, mj / st.rho,       vm};
-          const kernels::Vec2 a = detail::add_boundary_particle<Kernel, Viscous, ArtVisc, Shift>(
-              kernel, model, pi, bk, sums);
-          seg_ax[im.segment] += a.x;  // (26): the segment's force sums its mirror particles
-          seg_ay[im.segment] += a.y;
+          // (26): the segment's force sums its mirror particles
+          acc.add<Viscous>(im.segment,
+                           detail::add_boundary_particle<Kernel, Viscous, ArtVisc, Shift>(
+                               kernel, model, pi, bk, sums));
           ++made;
         };
         // The mirror particles of source j (at x_j, periodic image taken).
@@ -195,9 +193,8 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                                          GHOSTFSI_INLINE_LAMBDA {
                                            mirror_source(j, {xi.x - dx, xi.y - dy});
                                          });
-        detail::finish_near_wall_particle<Shift>(i, cands, seg_ax, seg_ay, in.m[i], pi.rho, sums,
-                                                 Shift ? gin.shift_factor[i] : 0.0, out, fx, fy,
-                                                 ws);
+        detail::finish_near_wall_particle<Viscous, Shift>(
+            i, cands, acc, in.m[i], pi.rho, sums, Shift ? gin.shift_factor[i] : 0.0, out, tid, ws);
       }
     }
   }

@@ -24,7 +24,8 @@ ProbeRecorder::ProbeRecorder(const Case& c, std::filesystem::path out_dir)
     }
   }
   for (const auto& f : c.forces) {
-    for (const char* q : {"fx", "fy"}) columns_.push_back(f.name + "." + q);
+    for (const char* q : {"fx", "fy", "fx_pressure", "fy_pressure", "fx_viscous", "fy_viscous"})
+      columns_.push_back(f.name + "." + q);
     if (f.coefficient_scale > 0.0)
       for (const char* q : {"cx", "cy"}) columns_.push_back(f.name + "." + q);
   }
@@ -117,16 +118,20 @@ void ProbeRecorder::sample_forces(const Simulation& sim) {
   const auto& segs = sim.structure()->segments();
   const auto& fx = sim.segment_force_x();
   const auto& fy = sim.segment_force_y();
+  const auto& vx = sim.segment_viscous_force_x();
+  const auto& vy = sim.segment_viscous_force_y();
   for (const auto& f : c.forces) {
     std::vector<bool> in_group(static_cast<std::size_t>(sim.structure()->num_bodies()), false);
     for (const auto& b : f.bodies) in_group[sim.structure()->body_index(b)] = true;
-    double sx = 0.0, sy = 0.0;
+    double sx = 0.0, sy = 0.0, svx = 0.0, svy = 0.0;
     for (std::size_t k = 0; k < segs.size() && k < fx.size(); ++k) {
       if (!in_group[segs[k].body]) continue;
       sx += fx[k];
       sy += fy[k];
+      svx += vx[k];
+      svy += vy[k];
     }
-    rows_.insert(rows_.end(), {sx, sy});
+    rows_.insert(rows_.end(), {sx, sy, sx - svx, sy - svy, svx, svy});
     if (f.coefficient_scale > 0.0)
       rows_.insert(rows_.end(), {sx * f.coefficient_scale, sy * f.coefficient_scale});
   }

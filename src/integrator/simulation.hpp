@@ -62,6 +62,13 @@ class Simulation {
   // Force of the fluid on each wetted segment at the last evaluation (N per unit depth).
   [[nodiscard]] const std::vector<double>& segment_force_x() const { return ghost_ws_.seg_fx; }
   [[nodiscard]] const std::vector<double>& segment_force_y() const { return ghost_ws_.seg_fy; }
+  // Of it the viscous term (9); the rest is pressure (and artificial viscosity (8)).
+  [[nodiscard]] const std::vector<double>& segment_viscous_force_x() const {
+    return ghost_ws_.seg_viscous_fx;
+  }
+  [[nodiscard]] const std::vector<double>& segment_viscous_force_y() const {
+    return ghost_ws_.seg_viscous_fy;
+  }
   [[nodiscard]] const boundary::GhostWorkspace& ghost_workspace() const { return ghost_ws_; }
   [[nodiscard]] const boundary::OpenBoundaries& open_boundaries() const { return open_; }
   // Handle of the structure point probe of case probe k (-1 for a fluid probe).

@@ -1,5 +1,6 @@
-// [[force]] coefficient columns and the Strouhal number of [[analysis.oscillation]]: the
-// airfoil's cd, cl and St (issue 6) on scenes small enough for a unit test.
+// [[force]] columns: the pressure and viscous parts (issue 5), the coefficients and the Strouhal
+// number of [[analysis.oscillation]] (the airfoil's cd, cl and St, issue 6), on scenes small
+// enough for a unit test.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +73,51 @@ strouhal = { length = 2.0, velocity = 0.15 }
   EXPECT_NEAR(std::get<double>(*s.find("strouhal")), f * 2.0 / 0.15, 0.01 * 0.54);
   EXPECT_NEAR(std::get<double>(*s.find("cl_mean")), 0.8, 0.005);
   EXPECT_NEAR(std::get<double>(*s.find("cl_amplitude")), 0.1, 0.005);
+}
+
+std::string case_text(const std::string& name) {
+  std::ifstream in(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/" + name + ".toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Steady Poiseuille flow: the plates carry the whole driving force, M g_x = rho L W g_x
+// = 5e-8 N/m, nearly all as shear (9). Measured: total 4.99975e-8, viscous 4.932e-8, pressure
+// 6.7e-10 (1.35 %). The pressure part along the plates is the ghosts' hydrostatic state (29)
+// extrapolating the driving force rho g_x along the wall, a gradient the periodic channel does
+// not have; the bound on it is 2 % of the drive.
+TEST(ForceCoefficients, PoiseuillePlatesCarryTheDrivingForceAsShear) {
+  const Case c = testing::case_from_text(case_text("poiseuille") + R"(
+[[force]]
+name = "plates"
+bodies = ["lower_plate", "upper_plate"]
+)");
+  Simulation sim(c);
+  sim.initialise();
+  while (!sim.finished()) sim.step();
+  ProbeRecorder rec(c, ::testing::TempDir());
+  rec.sample(sim);
+  const auto& row = rec.rows();
+  const double fx = row[rec.column("plates.fx", "")];
+  const double fxv = row[rec.column("plates.fx_viscous", "")];
+  const double fxp = row[rec.column("plates.fx_pressure", "")];
+  const double drive = 1000.0 * 1e-3 * 2.5e-4 * 2e-4;
+  EXPECT_DOUBLE_EQ(fxp + fxv, fx);
+  EXPECT_NEAR(fx, drive, 0.01 * drive);  // steady: the fluid's momentum balance
+  EXPECT_LT(std::abs(fxp), 0.02 * drive);
+  EXPECT_GT(fxv, 0.98 * drive);
+}
+
+TEST(ForceCoefficients, InviscidWallForceHasNoViscousPart) {
+  const Case c = testing::case_from_text(tank_with_floor_force());
+  Simulation sim(c);
+  sim.initialise();
+  ProbeRecorder rec(c, ::testing::TempDir());
+  rec.sample(sim);
+  const auto& row = rec.rows();
+  EXPECT_EQ(row[rec.column("floor.fy_viscous", "")], 0.0);
+  EXPECT_EQ(row[rec.column("floor.fy_pressure", "")], row[rec.column("floor.fy", "")]);
 }
 
 TEST(ForceCoefficients, StrouhalOfASteadySignalIsACaseError) {
