@@ -17,7 +17,10 @@ Inputs (in OUT_DIR):
                         the particles for the pressure sampled in the fluid next to the wall.
 
 Outputs (in OUT_DIR/naca or --out): forces.csv, cp.csv, metrics.csv, metrics.json, forces.png,
-cp.png; the metrics are printed too.
+cp.png, profiles.csv and profiles.png (time-mean u along x = 5, 7, 9 m against the reference's
+line samples, RMS relative to U in the metrics), fields_tTIME.png (speed and Cp contours of the
+last frame, interpolated onto a grid with the walls drawn, like Figs. 14-17); the metrics are
+printed too.
 
 Means are taken over whole shedding periods: the period comes from the spectrum of cl after
 --t-from, and the window is the largest whole number of periods that ends at the last sample.
@@ -180,12 +183,13 @@ def estimate_dx(xy, rng):
 
 
 def shepard(xy, p, points, h):
-    """Kernel (Shepard) average of the particle pressure at each point; nan with no neighbour."""
+    """Kernel (Shepard) average of the particle values p (n, or n x k) at each point; nan with
+    no neighbour."""
     cell = 2 * h
     keys = np.floor(xy / cell).astype(np.int64)
     order = np.lexsort((keys[:, 1], keys[:, 0]))
     k_sorted = keys[order]
-    out = np.full(len(points), np.nan)
+    out = np.full((len(points),) + np.shape(p)[1:], np.nan)
     uniq, start = np.unique(k_sorted, axis=0, return_index=True)
     table = {tuple(u): (s, e) for u, s, e in zip(uniq, start, list(start[1:]) + [len(order)])}
     for n, pt in enumerate(points):
@@ -197,7 +201,7 @@ def shepard(xy, p, points, h):
             continue
         w = cubic_spline_w(np.hypot(*(xy[ids] - pt).T), h)
         if w.sum() > 0:
-            out[n] = float(np.dot(w, p[ids]) / w.sum())
+            out[n] = np.dot(w, p[ids]) / w.sum()
     return out
 
 
@@ -312,6 +316,135 @@ def cp_rms(x_ours, up_ours, cp_ours, ref_cp, key, x_min=None):
     return float(math.sqrt(np.mean(e**2))) if len(e) else float("nan")
 
 
+# ---- flow fields (Figs. 14-17) and mean velocity profiles --------------------------------
+
+def frames_in(out, t0, t1):
+    """(time, path) of the frames with t0 <= time <= t1."""
+    import h5py
+    found = []
+    for path in frame_files(out):
+        with h5py.File(path, "r") as f:
+            t = float(f.attrs["time"])
+        if t0 - 1e-12 <= t <= t1 + 1e-12:
+            found.append((t, path))
+    return found
+
+
+def mean_velocity_profiles(out, t0, t1, xs, y0, y1, dy, h_over_dx=1.3):
+    """Time mean of the Shepard-interpolated (u, v) along the vertical lines x = xs, over the
+    frames in [t0, t1]: {x: (y, u, v)} and the frame count."""
+    import h5py
+    ys = np.arange(y0 + 0.5 * dy, y1, dy)
+    acc = {x: np.zeros((len(ys), 2)) for x in xs}
+    cnt = {x: np.zeros(len(ys)) for x in xs}
+    rng = np.random.default_rng(1)
+    frames = frames_in(out, t0, t1)
+    for _, path in frames:
+        with h5py.File(path, "r") as f:
+            if "xy" not in f or len(f["xy"]) == 0:
+                continue
+            pxy, v = f["xy"][:], np.stack([f["vx"][:], f["vy"][:]], 1)
+        h = h_over_dx * estimate_dx(pxy, rng)
+        for x in xs:
+            uv = shepard(pxy, v, np.stack([np.full(len(ys), x), ys], 1), h)
+            ok = np.all(np.isfinite(uv), axis=1)
+            acc[x][ok] += uv[ok]
+            cnt[x][ok] += 1
+    prof = {}
+    for x in xs:
+        m = cnt[x] > 0
+        uv = np.full((len(ys), 2), np.nan)
+        uv[m] = acc[x][m] / cnt[x][m][:, None]
+        prof[x] = (ys, uv[:, 0], uv[:, 1])
+    return prof, len(frames)
+
+
+def read_reference_line(ref, x):
+    """OpenFOAM line sample lines/x{X}_U_UMean.xy: y and the time-mean (u, v); None if absent."""
+    path = os.path.join(ref, "lines", f"x{x:g}_U_UMean.xy".replace(".", "p", 1)
+                        if float(x) != int(x) else f"x{int(x)}_U_UMean.xy")
+    if not os.path.exists(path):
+        return None
+    d = np.loadtxt(path)
+    return d[:, 1], d[:, 6], d[:, 7]  # columns x y z Ux Uy Uz UMeanx UMeany UMeanz
+
+
+def profile_rms(ys, u, ref_line, U):
+    """RMS of (ours - reference) mean u along the line, relative to U, where both exist."""
+    ry, ru, _ = ref_line
+    ok = np.isfinite(u) & (ys >= ry.min()) & (ys <= ry.max())
+    if ok.sum() < 2:
+        return float("nan")
+    return float(math.sqrt(np.mean((u[ok] - np.interp(ys[ok], ry, ru))**2)) / U)
+
+
+def field_on_grid(path, box, spacing, h_over_dx=1.3):
+    """Speed and pressure of a frame on a grid over box = (x0, x1, y0, y1), Shepard-averaged
+    from the particles; the structure's segments for drawing."""
+    import h5py
+    with h5py.File(path, "r") as f:
+        t = float(f.attrs["time"])
+        pxy, p = f["xy"][:], f["p"][:]
+        v = np.stack([f["vx"][:], f["vy"][:], p], 1)
+        segs = None
+        if "structure/segments" in f:
+            sxy = f["structure/xy"][:]
+            seg = f["structure/segments"][:].astype(int).reshape(-1, 2)
+            segs = np.stack([sxy[seg[:, 0]], sxy[seg[:, 1]]], 1)
+    gx = np.arange(box[0] + 0.5 * spacing, box[1], spacing)
+    gy = np.arange(box[2] + 0.5 * spacing, box[3], spacing)
+    X, Y = np.meshgrid(gx, gy)
+    h = h_over_dx * estimate_dx(pxy, np.random.default_rng(1))
+    vals = shepard(pxy, v, np.stack([X.ravel(), Y.ravel()], 1), h).reshape(X.shape + (3,))
+    return t, X, Y, np.hypot(vals[..., 0], vals[..., 1]), vals[..., 2], segs
+
+
+def plot_fields(dest, path, box, spacing, q, p_ref):
+    """Figs. 14-17: speed and Cp contours of one frame with the walls drawn on top."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+    t, X, Y, speed, p, segs = field_on_grid(path, box, spacing)
+    fig, ax = plt.subplots(2, 1, figsize=(9, 7.5))
+    for a, z, name in ((ax[0], speed, "|v| (m/s)"), (ax[1], (p - p_ref) / q, "Cp")):
+        cs = a.contourf(X, Y, np.ma.masked_invalid(z), levels=24, cmap="jet")
+        fig.colorbar(cs, ax=a, label=name)
+        if segs is not None:
+            a.add_collection(LineCollection(segs, colors="k", linewidths=0.8))
+        a.set_aspect("equal")
+        a.set_xlim(box[0], box[1])
+        a.set_ylim(box[2], box[3])
+        a.set_ylabel("y (m)")
+    ax[1].set_xlabel("x (m)")
+    ax[0].set_title(f"t = {t:.4g} s")
+    fig.tight_layout()
+    name = os.path.join(dest, f"fields_t{t:08.2f}.png")
+    fig.savefig(name, dpi=110)
+    plt.close(fig)
+    return name
+
+
+def plot_profiles(dest, prof, ref_lines, U):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, len(prof), figsize=(3.2 * len(prof), 4.5), sharey=True)
+    ax = np.atleast_1d(ax)
+    for a, (x, (ys, u, _)) in zip(ax, prof.items()):
+        a.plot(u / U, ys, "C0-", label="GhostFSI")
+        if ref_lines.get(x) is not None:
+            ry, ru, _ = ref_lines[x]
+            a.plot(ru / U, ry, "k--", lw=0.8, label="OpenFOAM")
+        a.set_title(f"x = {x:g} m")
+        a.set_xlabel("mean u / U")
+    ax[0].set_ylabel("y (m)")
+    ax[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(dest, "profiles.png"), dpi=130)
+    plt.close(fig)
+
+
 # ---- the analysis ----------------------------------------------------------------------
 
 def analyse(args):
@@ -376,6 +509,26 @@ def analyse(args):
                 metrics[f"cp_rms_{name}"] = cp_rms(cp["x_over_c"], up, cps, ref["cp"], "cp_mean")
                 metrics[f"cp_rms_{name}_te"] = cp_rms(cp["x_over_c"], up, cps, ref["cp"], "cp_mean", 0.8)
             metrics["cp_rms_segment_vs_t_end"] = cp_rms(cp["x_over_c"], up, cp_f, ref["cp"], "cp_t_end")
+
+    prof, nprof = mean_velocity_profiles(out, st["t0"], st["t1"], args.lines, 0.0, args.height,
+                                         args.line_dy)
+    metrics["profile_frames"] = nprof
+    ref_lines = {x: (read_reference_line(args.reference, x) if args.reference else None)
+                 for x in args.lines}
+    with open(os.path.join(dest, "profiles.csv"), "w") as f:
+        f.write("x,y,u_mean,v_mean,u_mean_reference\n")
+        for x, (ys, u, v) in prof.items():
+            r = ref_lines[x]
+            ur = np.interp(ys, r[0], r[1]) if r is not None else np.full(len(ys), np.nan)
+            for row in zip(ys, u, v, ur):
+                f.write(f"{x:g},{row[0]:.6g},{row[1]:.6g},{row[2]:.6g},{row[3]:.6g}\n")
+            if r is not None:
+                metrics[f"profile_rms_x{x:g}"] = profile_rms(ys, u, r, args.U)
+    if nprof:
+        plot_profiles(dest, prof, ref_lines, args.U)
+    if frame_files(out):  # the last frame, as Figs. 14-17 show one instant
+        plot_fields(dest, frame_files(out)[-1], (0.0, args.length, 0.0, args.height), args.grid, q,
+                    p_ref)
 
     with open(os.path.join(dest, "metrics.json"), "w") as f:
         json.dump(metrics, f, indent=1, default=float)
@@ -505,10 +658,20 @@ def write_synthetic(run, ref, rng):
     pxy = pxy[~Path(xy[:nn]).contains_points(pxy)]
     near = np.argmin(np.hypot(*(pxy[:, None, :] - mid[None, :-1, :]).transpose(2, 0, 1)), axis=1)
     pp = p_true[near]
+    # A sheared mean flow u = U (1 + 0.2 (y - 3)), v = 0, and the reference's line samples of it.
+    def u_of(y):
+        return U * (1.0 + 0.2 * (y - 3.0))
+    os.makedirs(os.path.join(ref, "lines"), exist_ok=True)
+    for xl in (4.5, 5.5):
+        yl = np.arange(0.0, 6.0001, 0.01)
+        with open(os.path.join(ref, "lines", f"x{xl:g}_U_UMean.xy".replace(".", "p", 1)), "w") as f:
+            for yv in yl:
+                f.write(f"{xl}\t{yv}\t0.5\t0\t0\t0\t{u_of(yv)}\t0\t0\n")
     for k, tv in enumerate(np.arange(100.0, 201.0, 10.0)):
         with h5py.File(os.path.join(run, "fields", f"frame_{k:06d}.h5"), "w") as f:
             f.attrs["time"] = tv
             f["xy"], f["p"] = pxy, pp
+            f["vx"], f["vy"] = u_of(pxy[:, 1]), np.zeros(len(pxy))
             f["structure/xy"] = xy
             f["structure/segments"] = segs
             f["structure/segment_body"] = body
@@ -524,7 +687,7 @@ def self_test():
         run, ref = os.path.join(tmp, "run"), os.path.join(tmp, "ref")
         truth = write_synthetic(run, ref, rng)
         args = parse([run, "--reference", ref, "--t-from", "60", "--p-ref", "inlet",
-                      "--fluid-offset", "1.0"])
+                      "--fluid-offset", "1.0", "--lines", "4.5", "5.5", "--grid", "0.25"])
         mtr = analyse(args)
         checks = [
             ("cl mean", mtr["cl_mean"], truth["cl"], 2e-3),
@@ -535,6 +698,10 @@ def self_test():
             ("Cp RMS x/c > 0.8", mtr["cp_rms_segment_te"], truth["cp_offset"], 0.01),
             ("Cp RMS (fluid sampled)", mtr["cp_rms_fluid"], truth["cp_offset"], 0.05),
             ("airfoil body picked", mtr["cp_body_index"], 1, 0),
+            # A one-sided Shepard average (at the lattice's edges, beside the profile) of a field
+            # of slope 0.2 U per m is off by up to slope x h = 0.2 x 0.026 = 0.0052 U.
+            ("mean u profile at x = 4.5 (RMS / U)", mtr["profile_rms_x4.5"], 0.0, 0.0052),
+            ("mean u profile at x = 5.5 (RMS / U)", mtr["profile_rms_x5.5"], 0.0, 0.0052),
         ]
         if mtr["periods"] < 3:
             checks.append(("whole periods", mtr["periods"], 3, 0))
@@ -552,7 +719,8 @@ def self_test():
             ok = abs(got - want) <= tol
             bad += not ok
             print(f"{'ok  ' if ok else 'FAIL'} {name}: {got:.6g} (expected {want:.6g} +- {tol:.2g})")
-        for fn in ("forces.csv", "cp.csv", "metrics.csv", "metrics.json", "forces.png", "cp.png"):
+        for fn in ("forces.csv", "cp.csv", "metrics.csv", "metrics.json", "forces.png", "cp.png",
+                   "profiles.csv", "profiles.png", "fields_t00200.00.png"):
             if not os.path.exists(os.path.join(run, "naca", fn)):
                 print(f"FAIL missing output {fn}")
                 bad += 1
@@ -582,6 +750,12 @@ def parse(argv):
     ap.add_argument("--fluid-offset", type=float, default=None,
                     help="also sample the fluid pressure this many dx outside each segment")
     ap.add_argument("--reference", default=REFERENCE, help="OpenFOAM reference folder")
+    ap.add_argument("--lines", type=float, nargs="+", default=[5.0, 7.0, 9.0],
+                    help="x of the vertical lines of the mean velocity profiles, m")
+    ap.add_argument("--line-dy", type=float, default=0.05, help="spacing along the lines, m")
+    ap.add_argument("--length", type=float, default=15.0, help="channel length, m (contours)")
+    ap.add_argument("--height", type=float, default=6.0, help="channel height, m")
+    ap.add_argument("--grid", type=float, default=0.05, help="contour grid spacing, m")
     ap.add_argument("--out", dest="dest", default=None, help="output folder (OUT_DIR/naca)")
     a = ap.parse_args(argv)
     if not a.self_test and not a.out_dir:

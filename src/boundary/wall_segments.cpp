@@ -21,59 +21,91 @@ void WallSegments::update(const fem::Structure& st, const std::vector<Slip>& sli
     slip_[k] = slip_of_body[s.body];
     body_[k] = s.body;
   }
+  if (moves_.size() != segs.size()) {  // which bodies move does not change during a run
+    moves_.resize(segs.size());
+    for (std::size_t k = 0; k < segs.size(); ++k) moves_[k] = st.body_moves(segs[k].body) ? 1 : 0;
+    fixed_binned_ = false;
+  }
+}
+
+namespace {
+
+// The cells a segment's bounding box touches, clamped to the grid: a segment just outside the
+// box is still seen from its edge cells.
+struct CellBox {
+  int i0, i1, j0, j1;
+};
+CellBox cell_box(const parallel::CellGrid& grid, const kernels::GhostSegment& s) {
+  const auto& g = grid.spec();
+  auto cx = [&](double v) {
+    return std::clamp(static_cast<int>(std::floor((v - g.x_min) / grid.cell_size_x())), 0,
+                      grid.nx() - 1);
+  };
+  auto cy = [&](double v) {
+    return std::clamp(static_cast<int>(std::floor((v - g.y_min) / grid.cell_size_y())), 0,
+                      grid.ny() - 1);
+  };
+  return {cx(std::min(s.a.x, s.b.x)), cx(std::max(s.a.x, s.b.x)), cy(std::min(s.a.y, s.b.y)),
+          cy(std::max(s.a.y, s.b.y))};
+}
+
+}  // namespace
+
+void WallSegments::Bins::build(const parallel::CellGrid& grid,
+                               const std::vector<kernels::GhostSegment>& segs,
+                               const std::vector<std::uint8_t>& moves, bool moving) {
+  const int nx = grid.nx();
+  const std::size_t ncell = static_cast<std::size_t>(nx) * grid.ny();
+  start.assign(ncell + 1, 0);
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    if ((moves[k] != 0) != moving) continue;
+    const CellBox b = cell_box(grid, segs[k]);
+    for (int j = b.j0; j <= b.j1; ++j) {
+      for (int i = b.i0; i <= b.i1; ++i) ++start[j * nx + i + 1];
+    }
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  items.resize(start[ncell]);
+  fill.assign(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    if ((moves[k] != 0) != moving) continue;
+    const CellBox b = cell_box(grid, segs[k]);
+    for (int j = b.j0; j <= b.j1; ++j) {
+      for (int i = b.i0; i <= b.i1; ++i) items[fill[j * nx + i]++] = static_cast<std::uint32_t>(k);
+    }
+  }
 }
 
 void WallSegments::bin(const parallel::CellGrid& grid) {
   const int nx = grid.nx(), ny = grid.ny();
-  const auto& g = grid.spec();
   const std::size_t ncell = static_cast<std::size_t>(nx) * ny;
-  cell_start_.assign(ncell + 1, 0);
-  auto cell_range = [&](const kernels::GhostSegment& s, int& i0, int& i1, int& j0, int& j1) {
-    // Clamped to the grid: a segment just outside the box is still seen from its edge cells.
-    auto cx = [&](double v) {
-      return std::clamp(static_cast<int>(std::floor((v - g.x_min) / grid.cell_size_x())), 0,
-                        nx - 1);
-    };
-    auto cy = [&](double v) {
-      return std::clamp(static_cast<int>(std::floor((v - g.y_min) / grid.cell_size_y())), 0,
-                        ny - 1);
-    };
-    i0 = cx(std::min(s.a.x, s.b.x));
-    i1 = cx(std::max(s.a.x, s.b.x));
-    j0 = cy(std::min(s.a.y, s.b.y));
-    j1 = cy(std::max(s.a.y, s.b.y));
-  };
-  for (const auto& s : segs_) {
-    int i0, i1, j0, j1;
-    cell_range(s, i0, i1, j0, j1);
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) ++cell_start_[j * nx + i + 1];
-    }
-  }
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_items_.resize(cell_start_[ncell]);
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t k = 0; k < segs_.size(); ++k) {
-    int i0, i1, j0, j1;
-    cell_range(segs_[k], i0, i1, j0, j1);
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i)
-        cell_items_[fill[j * nx + i]++] = static_cast<std::uint32_t>(k);
-    }
-  }
-  near_.assign(ncell, 0);
-  max_around_ = 0;
   parallel::CellGrid::ShiftedCell cells[9];
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const int n = grid.neighbour_cells(i, j, cells);
-      int around = 0;
-      for (int q = 0; q < n; ++q) {
-        around += static_cast<int>(cell_start_[cells[q].cell + 1] - cell_start_[cells[q].cell]);
+  // Each cell's entries counted into the 3 x 3 cells around it (the relation is symmetric).
+  auto count_around = [&](const Bins& bins, std::vector<int>& around) {
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const int c = j * nx + i;
+        const int entries = static_cast<int>(bins.start[c + 1] - bins.start[c]);
+        if (entries == 0) continue;
+        const int n = grid.neighbour_cells(i, j, cells);
+        for (int q = 0; q < n; ++q) around[cells[q].cell] += entries;
       }
-      near_[j * nx + i] = around > 0 ? 1 : 0;
-      max_around_ = std::max(max_around_, around);
     }
+  };
+  if (!fixed_binned_ || fixed_.start.size() != ncell + 1) {
+    fixed_.build(grid, segs_, moves_, false);
+    fixed_around_.assign(ncell, 0);
+    count_around(fixed_, fixed_around_);
+    fixed_binned_ = true;
+  }
+  moving_.build(grid, segs_, moves_, true);
+  around_ = fixed_around_;
+  count_around(moving_, around_);
+  near_.resize(ncell);
+  max_around_ = 0;
+  for (std::size_t c = 0; c < ncell; ++c) {
+    near_[c] = around_[c] > 0 ? 1 : 0;
+    max_around_ = std::max(max_around_, around_[c]);
   }
 }
 
@@ -96,8 +128,13 @@ int WallSegments::segments_around(const parallel::CellGrid& grid, int ix, int iy
   int count = 0;
   for (int q = 0; q < n; ++q) {
     const kernels::Vec2 shift{cells[q].shift_x, cells[q].shift_y};
-    for (std::uint32_t k = cell_start_[cells[q].cell]; k < cell_start_[cells[q].cell + 1]; ++k) {
-      kernels::GhostSegment s = segs_[cell_items_[k]];
+    const int cell = cells[q].cell;
+    // The fixed and the moving entries of the cell merged in increasing segment index.
+    std::uint32_t f = fixed_.start[cell], fe = fixed_.start[cell + 1];
+    std::uint32_t m = moving_.start[cell], me = moving_.start[cell + 1];
+    while (f < fe || m < me) {
+      const bool take_fixed = m == me || (f < fe && fixed_.items[f] < moving_.items[m]);
+      kernels::GhostSegment s = segs_[take_fixed ? fixed_.items[f++] : moving_.items[m++]];
       s.a = s.a + shift;
       s.b = s.b + shift;
       bool seen = false;

@@ -21,6 +21,9 @@ class WallSegments {
 
   // slip_of_body[b]: the condition on body b's segments.
   void update(const fem::Structure& st, const std::vector<Slip>& slip_of_body);
+  // Bins the segments into the grid's cells. The segments of fixed bodies are binned at the
+  // first call only; later calls re-bin the moving ones (deformable or with a prescribed
+  // motion), so a step pays for what moves.
   void bin(const parallel::CellGrid& grid);
 
   [[nodiscard]] const std::vector<kernels::GhostSegment>& segments() const { return segs_; }
@@ -48,7 +51,17 @@ class WallSegments {
   std::vector<kernels::GhostSegment> segs_;
   std::vector<Slip> slip_;
   std::vector<int> body_;
-  std::vector<std::uint32_t> cell_start_, cell_items_;
+  std::vector<std::uint8_t> moves_;  // per segment: its body moves
+  // Compressed rows: the segments of each cell in increasing index, the fixed and the moving
+  // apart; segments_around merges them, so the candidates come in the order of one list.
+  struct Bins {
+    std::vector<std::uint32_t> start, items, fill;
+    void build(const parallel::CellGrid& grid, const std::vector<kernels::GhostSegment>& segs,
+               const std::vector<std::uint8_t>& moves, bool moving);
+  };
+  Bins fixed_, moving_;
+  bool fixed_binned_ = false;
+  std::vector<int> fixed_around_, around_;  // entries in the 3 x 3 cells around each cell
   std::vector<std::uint8_t> near_;
   int max_around_ = 0;
 };

@@ -296,11 +296,15 @@ void Structure::nodal_cauchy_stress(std::vector<double>& sxx, std::vector<double
 }
 
 bool Structure::moves() const {
-  if (has_deformable()) return true;
-  for (const auto& b : bodies_) {
-    if (b.motion.kind != MotionKind::kFixed) return true;
+  for (int b = 0; b < num_bodies(); ++b) {
+    if (body_moves(b)) return true;
   }
   return false;
+}
+
+bool Structure::body_moves(int b) const {
+  const Body& body = bodies_[b];
+  return body.kind != BodyKind::kRigid || body.motion.kind != MotionKind::kFixed;
 }
 
 std::vector<double> Structure::state() const {

@@ -65,6 +65,8 @@ class Structure {
   [[nodiscard]] bool has_deformable() const { return !blocks_.empty(); }
   // True when any node can move: a deformable body or a rigid body with a prescribed motion.
   [[nodiscard]] bool moves() const;
+  // Body b deforms or follows a prescribed motion.
+  [[nodiscard]] bool body_moves(int b) const;
   [[nodiscard]] int num_nodes() const { return static_cast<int>(x_.size()); }
   [[nodiscard]] int num_elements() const;  // deformable elements
   [[nodiscard]] int num_bodies() const { return static_cast<int>(bodies_.size()); }
