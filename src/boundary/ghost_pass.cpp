@@ -74,7 +74,14 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                                           gin.p[i], in.p_over_rho2[i],    in.inv_rho[i]};
         detail::BoundarySums sums;
         double seg_w[kernels::kMaxCandidates];
-        for (int s = 0; s < cands.size(); ++s) seg_w[s] = 0.0;
+        // Per candidate, not per ghost: d1 of (25) (a square root each) and the slip condition.
+        double d1_of[kernels::kMaxCandidates];
+        bool no_slip[kernels::kMaxCandidates];
+        for (int s = 0; s < cands.size(); ++s) {
+          seg_w[s] = 0.0;
+          no_slip[s] = walls.slip(cands[s].id) == Slip::no_slip;
+          if (no_slip[s]) d1_of[s] = kernels::signed_distance_to_line(cands[s], xi);
+        }
         for (int k = 0; k < sink.size; ++k) {
           const kernels::Ghost& g = sink.data[k];
           const double dx = xi.x - g.x.x;
@@ -85,9 +92,9 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           const detail::BoundaryState gs = detail::hydrostatic_state(pi.p, pi.rho, -dx, -dy, model);
           const kernels::Vec2 vm = kernels::wall_velocity_at(seg, g.t_foot);
           kernels::Vec2 vk;
-          if (walls.slip(seg.id) == Slip::no_slip) {
-            const double d1 = kernels::signed_distance_to_line(seg, xi);
-            vk = kernels::takeda_no_slip_velocity(pi.v, vm, d1, g.d2, set.beta_max);  // (25)
+          if (no_slip[g.segment]) {
+            vk = kernels::takeda_no_slip_velocity(pi.v, vm, d1_of[g.segment], g.d2,
+                                                  set.beta_max);  // (25)
           } else {
             vk = detail::free_slip_velocity(pi.v, vm, kernels::fluid_normal(seg));
           }
