@@ -28,14 +28,9 @@ void WallSegments::update(const fem::Structure& st, const std::vector<Slip>& sli
   }
 }
 
-namespace {
-
-// The cells a segment's bounding box touches, clamped to the grid: a segment just outside the
-// box is still seen from its edge cells.
-struct CellBox {
-  int i0, i1, j0, j1;
-};
-CellBox cell_box(const parallel::CellGrid& grid, const kernels::GhostSegment& s) {
+// A segment just outside the grid is still seen from its edge cells.
+WallSegments::CellBox WallSegments::cell_box(const parallel::CellGrid& grid,
+                                             const kernels::GhostSegment& s) {
   const auto& g = grid.spec();
   auto cx = [&](double v) {
     return std::clamp(static_cast<int>(std::floor((v - g.x_min) / grid.cell_size_x())), 0,
@@ -49,17 +44,16 @@ CellBox cell_box(const parallel::CellGrid& grid, const kernels::GhostSegment& s)
           cy(std::max(s.a.y, s.b.y))};
 }
 
-}  // namespace
-
 void WallSegments::Bins::build(const parallel::CellGrid& grid,
                                const std::vector<kernels::GhostSegment>& segs,
-                               const std::vector<std::uint8_t>& moves, bool moving) {
+                               const std::vector<std::uint8_t>& moves, bool moving,
+                               std::vector<CellBox>& boxes) {
   const int nx = grid.nx();
   const std::size_t ncell = static_cast<std::size_t>(nx) * grid.ny();
   start.assign(ncell + 1, 0);
   for (std::size_t k = 0; k < segs.size(); ++k) {
     if ((moves[k] != 0) != moving) continue;
-    const CellBox b = cell_box(grid, segs[k]);
+    const CellBox b = boxes[k] = cell_box(grid, segs[k]);
     for (int j = b.j0; j <= b.j1; ++j) {
       for (int i = b.i0; i <= b.i1; ++i) ++start[j * nx + i + 1];
     }
@@ -69,7 +63,7 @@ void WallSegments::Bins::build(const parallel::CellGrid& grid,
   fill.assign(start.begin(), start.end() - 1);
   for (std::size_t k = 0; k < segs.size(); ++k) {
     if ((moves[k] != 0) != moving) continue;
-    const CellBox b = cell_box(grid, segs[k]);
+    const CellBox& b = boxes[k];
     for (int j = b.j0; j <= b.j1; ++j) {
       for (int i = b.i0; i <= b.i1; ++i) items[fill[j * nx + i]++] = static_cast<std::uint32_t>(k);
     }
@@ -92,13 +86,14 @@ void WallSegments::bin(const parallel::CellGrid& grid) {
       }
     }
   };
+  boxes_.resize(segs_.size());
   if (!fixed_binned_ || fixed_.start.size() != ncell + 1) {
-    fixed_.build(grid, segs_, moves_, false);
+    fixed_.build(grid, segs_, moves_, false, boxes_);
     fixed_around_.assign(ncell, 0);
     count_around(fixed_, fixed_around_);
     fixed_binned_ = true;
   }
-  moving_.build(grid, segs_, moves_, true);
+  moving_.build(grid, segs_, moves_, true, boxes_);
   around_ = fixed_around_;
   count_around(moving_, around_);
   near_.resize(ncell);
@@ -125,6 +120,11 @@ int WallSegments::segments_around(const parallel::CellGrid& grid, int ix, int iy
                                   kernels::GhostSegment* out, int capacity) const {
   parallel::CellGrid::ShiftedCell cells[9];
   const int n = grid.neighbour_cells(ix, iy, cells);
+  int ci[9], cj[9];
+  for (int q = 0; q < n; ++q) {
+    ci[q] = cells[q].cell % grid.nx();
+    cj[q] = cells[q].cell / grid.nx();
+  }
   int count = 0;
   for (int q = 0; q < n; ++q) {
     const kernels::Vec2 shift{cells[q].shift_x, cells[q].shift_y};
@@ -134,14 +134,22 @@ int WallSegments::segments_around(const parallel::CellGrid& grid, int ix, int iy
     std::uint32_t m = moving_.start[cell], me = moving_.start[cell + 1];
     while (f < fe || m < me) {
       const bool take_fixed = m == me || (f < fe && fixed_.items[f] < moving_.items[m]);
-      kernels::GhostSegment s = segs_[take_fixed ? fixed_.items[f++] : moving_.items[m++]];
-      s.a = s.a + shift;
-      s.b = s.b + shift;
+      const std::uint32_t k = take_fixed ? fixed_.items[f++] : moving_.items[m++];
+      // A segment listed in several cells is taken from the first of them visited with the
+      // same periodic shift (the same copy): a test against its box, not against the list.
+      const CellBox& b = boxes_[k];
       bool seen = false;
-      for (int c = 0; c < count && !seen; ++c)
-        seen = out[c].id == s.id && out[c].a.x == s.a.x && out[c].a.y == s.a.y;
+      if (b.i0 != b.i1 || b.j0 != b.j1) {
+        for (int e = 0; e < q && !seen; ++e) {
+          seen = cells[e].shift_x == shift.x && cells[e].shift_y == shift.y && ci[e] >= b.i0 &&
+                 ci[e] <= b.i1 && cj[e] >= b.j0 && cj[e] <= b.j1;
+        }
+      }
       if (seen) continue;
       if (count == capacity) return -1;
+      kernels::GhostSegment s = segs_[k];
+      s.a = s.a + shift;
+      s.b = s.b + shift;
       out[count++] = s;
     }
   }

@@ -54,11 +54,18 @@ class WallSegments {
   std::vector<std::uint8_t> moves_;  // per segment: its body moves
   // Compressed rows: the segments of each cell in increasing index, the fixed and the moving
   // apart; segments_around merges them, so the candidates come in the order of one list.
+  // The cells a segment's bounding box touches, clamped to the grid: it is listed in each.
+  struct CellBox {
+    int i0, i1, j0, j1;
+  };
   struct Bins {
     std::vector<std::uint32_t> start, items, fill;
+    // Bins the fixed or the moving segments and writes their boxes.
     void build(const parallel::CellGrid& grid, const std::vector<kernels::GhostSegment>& segs,
-               const std::vector<std::uint8_t>& moves, bool moving);
+               const std::vector<std::uint8_t>& moves, bool moving, std::vector<CellBox>& boxes);
   };
+  static CellBox cell_box(const parallel::CellGrid& grid, const kernels::GhostSegment& s);
+  std::vector<CellBox> boxes_;  // per segment, from the last bin
   Bins fixed_, moving_;
   bool fixed_binned_ = false;
   std::vector<int> fixed_around_, around_;  // entries in the 3 x 3 cells around each cell
