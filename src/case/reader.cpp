@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <exception>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -95,6 +96,33 @@ void apply_override(toml::table& root, const std::string& spec, std::set<std::st
       const toml::table parsed = parse_override_value(value);
       parsed.get("v")->visit([&](const auto& v) { t->insert_or_assign(part, v); });
       break;
+    }
+    // "body[2]": entry 2 (from 0) of the array of tables [[...body]], as error messages name it.
+    const auto open = part.find('[');
+    if (open != std::string::npos) {
+      const std::string name = part.substr(0, open);
+      std::size_t index = 0, used = 0;
+      try {
+        index = std::stoul(part.substr(open + 1), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (name.empty() || part.back() != ']' || open + 1 + used != part.size() - 1) {
+        throw CaseError(fmt::format("--set {}: '{}' is not NAME[INDEX]", spec, part));
+      }
+      toml::array* arr = t->get(name) ? t->get(name)->as_array() : nullptr;
+      if (arr == nullptr || !arr->is_array_of_tables()) {
+        throw CaseError(fmt::format("--set {}: '{}' is not an array of tables ([[{}]]) in the case",
+                                    spec, path.substr(0, pos + name.size()), name));
+      }
+      if (index >= arr->size()) {
+        throw CaseError(fmt::format("--set {}: {} has {} entries ([0] to [{}])", spec,
+                                    path.substr(0, pos + name.size()), arr->size(),
+                                    arr->size() - 1));
+      }
+      t = (*arr)[index].as_table();
+      pos = dot + 1;
+      continue;
     }
     toml::node* next = t->get(part);
     if (next == nullptr) {

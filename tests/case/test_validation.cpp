@@ -153,6 +153,22 @@ TEST(CaseValidation, OverridesApplyAndAreNamedInErrors) {
   EXPECT_NE(e3.find("expected section.key=value"), std::string::npos) << e3;
 }
 
+// NAME[INDEX] reaches entry INDEX of an array of tables, e.g. a body's mesh size.
+TEST(CaseValidation, OverridesReachEntriesOfArraysOfTables) {
+  const auto c = ghostfsi::load_case(ghostfsi::CaseDocument::from_text(
+      base, "box.toml", {"fluid.region[0].initial=\"hydrostatic\"",
+                         "fluid.region[0].free_surface_y=0.75"}));
+  EXPECT_DOUBLE_EQ(c.regions.at(0).free_surface_y, 0.75);
+  const auto e = error_of(base, {"fluid.region[0].x_maxx=0.5"});
+  EXPECT_NE(e.find("--set fluid.region[0].x_maxx"), std::string::npos) << e;
+  const auto e2 = error_of(base, {"fluid.region[3].x_max=0.5"});
+  EXPECT_NE(e2.find("has 1 entries ([0] to [0])"), std::string::npos) << e2;
+  const auto e3 = error_of(base, {"fluid[0].dx=0.1"});
+  EXPECT_NE(e3.find("not an array of tables"), std::string::npos) << e3;
+  const auto e4 = error_of(base, {"fluid.region[x].x_max=0.5"});
+  EXPECT_NE(e4.find("is not NAME[INDEX]"), std::string::npos) << e4;
+}
+
 TEST(CaseValidation, SyntaxErrorHasLine) {
   const auto e =
       error_of(ghostfsi::testing::replace_once(base, "rho0 = 1000.0", "rho0 = = 1000.0"));
