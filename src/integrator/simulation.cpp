@@ -128,6 +128,7 @@ void Simulation::apply_segment_forces_to_structure() {
 
 void Simulation::evaluate_rates(double dt) {
   const std::size_t n = s_.size();
+  std::optional<ScopedPass> pass(std::in_place, timers_, PassTimers::neighbour_search);
   if (!grid_.bin(s_.x.data(), s_.y.data(), n)) {
     const std::size_t k = grid_.first_outside();
     throw SimulationError(fmt::format(
@@ -136,6 +137,7 @@ void Simulation::evaluate_rates(double dt) {
         s_.id[k], s_.x[k], s_.y[k], t_, step_));
   }
   s_.permute(grid_.order(), reorder_scratch_);
+  pass.emplace(timers_, PassTimers::fluid_pass);
   vxe_.resize(n);
   vye_.resize(n);
   rhoe_.resize(n);
@@ -170,6 +172,7 @@ void Simulation::evaluate_rates(double dt) {
   sph::compute_fluid_rates(case_.fluid.kernel, grid_, model_, in, out, shift_scale,
                            has_walls_ ? &walls_ : nullptr);
   if (!has_walls_) return;
+  pass.emplace(timers_, PassTimers::wall_pass);
   ghost_ws_.filter_w.assign(n, 0.0);
   ghost_ws_.filter_dw.assign(n, 0.0);
   const boundary::GhostPassInputs gin{in, p_eval_.data(), shift_factor_.data()};
@@ -289,13 +292,17 @@ void Simulation::step() {
   // The walls' velocity in the evaluation is the structure's at t_{n+1}, predicted with the
   // forces of t_n, as the fluid's own velocity is.
   if (structure_) {
-    apply_segment_forces_to_structure();
-    if (case_.has_fluid) {
-      structure_->begin_step(dt, t_);
-    } else {
-      structure_->advance(dt, t_);
+    {
+      const ScopedPass pass(timers_, PassTimers::structure);
+      apply_segment_forces_to_structure();
+      if (case_.has_fluid) {
+        structure_->begin_step(dt, t_);
+      } else {
+        structure_->advance(dt, t_);
+      }
     }
     if (has_walls_ && walls_move_) {
+      const ScopedPass pass(timers_, PassTimers::neighbour_search);
       walls_.update(*structure_, slip_of_body_);
       walls_.bin(grid_);
       check_wall_density();
@@ -303,6 +310,7 @@ void Simulation::step() {
   }
   if (case_.has_fluid) advance_fluid(dt);
   if (structure_ && case_.has_fluid) {
+    const ScopedPass pass(timers_, PassTimers::structure);
     apply_segment_forces_to_structure();
     structure_->end_step();
   }
@@ -312,6 +320,7 @@ void Simulation::step() {
   if (case_.has_fluid) {
     const int every = case_.fluid.density_filter_every;
     if (every > 0 && step_ % every == 0) {
+      const ScopedPass pass(timers_, PassTimers::density_filter);
       // (14), omega = 1 as in the paper; the boundary particles' sums are those of this step's
       // wall pass, at the same positions (a ghost's density offset depends on geometry only; a
       // mirror particle's carries its source's predicted density of the evaluation, off by
@@ -323,7 +332,11 @@ void Simulation::step() {
                            has_walls_ ? &walls_ : nullptr);
       s_.rho.swap(rhoe_);
     }
-    if (open_.active()) open_.update(s_, t_, dt);
+    if (open_.active()) {
+      const ScopedPass pass(timers_, PassTimers::open_boundaries);
+      open_.update(s_, t_, dt);
+    }
+    const ScopedPass pass(timers_, PassTimers::integration);
     update_pressure_and_limits();
   }
   dt_next_ = stable_dt();
@@ -335,6 +348,7 @@ void Simulation::advance_fluid(double dt) {
   const auto& d = case_.domain;
   const double lx = d.x_max - d.x_min;
   const double ly = d.y_max - d.y_min;
+  std::optional<ScopedPass> pass(std::in_place, timers_, PassTimers::integration);
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
     s_.vx[i] += half * s_.ax[i];
@@ -347,8 +361,13 @@ void Simulation::advance_fluid(double dt) {
     s_.x[i] = x;
     s_.y[i] = y;
   }
+  pass.reset();
   evaluate_rates(dt);
-  if (open_.active()) open_.impose_rates(s_);
+  if (open_.active()) {
+    const ScopedPass ob(timers_, PassTimers::open_boundaries);
+    open_.impose_rates(s_);
+  }
+  pass.emplace(timers_, PassTimers::integration);
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
     s_.vx[i] += half * s_.ax[i];
@@ -639,6 +658,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
   const fs::path out = opt.out_dir;
   fs::create_directories(out);
   io::Summary summary;
+  std::int64_t step_begin = 0;  // the first step of this process (a restart continues)
   summary.set("case", case_.name);
   summary.set("status", std::string("running"));
   auto fill_common = [&] {
@@ -658,6 +678,16 @@ io::Summary Simulation::run(const RunOptions& opt) {
       summary.set("c0", model_.c);
     }
     summary.set("dt_last", dt_last_);
+    double total = 0.0;
+    for (int k = 0; k < PassTimers::kCount; ++k) {
+      summary.set(std::string("seconds_") + PassTimers::names[k], timers_.seconds[k]);
+      total += timers_.seconds[k];
+    }
+    // Fluid particles times steps over the time of the passes (the loop without output).
+    if (case_.has_fluid && total > 0.0)
+      summary.set("particle_steps_per_second", static_cast<double>(s_.n_owned) *
+                                                   static_cast<double>(step_ - step_begin) /
+                                                   (total - timers_.seconds[PassTimers::output]));
   };
 
   io::FieldWriter fields(out);
@@ -684,6 +714,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
       next_checkpoint_t_ = o.checkpoint_every;
     }
     fields.remove_frames_after_last();  // of an earlier run into the same folder
+    step_begin = step_;
     const bool tty = opt.progress && isatty(STDERR_FILENO);
     auto last_report = std::chrono::steady_clock::now();
     const auto loop0 = last_report;
@@ -696,6 +727,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
         poiseuille_transient_error_ = poiseuille_error();  // at the first step past t_transient
         poiseuille_transient_t_ = t_;
       }
+      const ScopedPass output_pass(timers_, PassTimers::output);
       bool wrote_fields = false;
       if (due(o.fields_every, next_fields_t_)) {
         fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);

@@ -23,6 +23,7 @@
 #include "case/case.hpp"
 #include "fem/structure.hpp"
 #include "ghostfsi/parallel/cell_grid.hpp"
+#include "integrator/pass_timers.hpp"
 #include "io/summary.hpp"
 #include "sph/fluid_model.hpp"
 #include "sph/fluid_state.hpp"
@@ -74,6 +75,9 @@ class Simulation {
   // Handle of the structure point probe of case probe k (-1 for a fluid probe).
   [[nodiscard]] int structure_probe(std::size_t k) const { return structure_probes_[k]; }
 
+  // Wall seconds per pass since construction (pass_timers.hpp).
+  [[nodiscard]] const PassTimers& pass_timers() const { return timers_; }
+
   [[nodiscard]] std::array<double, 2> momentum() const;
   [[nodiscard]] double kinetic_energy() const;
   [[nodiscard]] double momentum_scale() const;  // sum m |v|, to make momentum errors relative
@@ -123,6 +127,7 @@ class Simulation {
   std::vector<double> vxe_, vye_, rhoe_, inv_rho_, vol_, p_over_rho2_;
   sph::FluidState reorder_scratch_;
 
+  PassTimers timers_;
   double t_ = 0.0;
   double dt_next_ = 0.0;
   double dt_last_ = 0.0;

@@ -13,9 +13,14 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
+#include "case/reader.hpp"
+#include "integrator/pass_timers.hpp"
+#include "integrator/simulation.hpp"
 #include "io/hdf5.hpp"
+#include "io/summary.hpp"
 
 extern char** environ;
 
@@ -166,6 +171,33 @@ TEST(Outputs, RunWritesFieldsProbesSummary) {
   for (const auto& e : fs::directory_iterator(out)) {
     EXPECT_EQ(e.path().extension() == ".tmp", false) << "left a temporary file: " << e.path();
   }
+  fs::remove_all(out);
+}
+
+// seconds_<pass> for every pass: each non-negative, the fluid pass above zero, together no more
+// than the run's wall time; the rate is particles x steps over the passes' time.
+TEST(Outputs, SummaryHasTheTimeOfEachPass) {
+  const fs::path out = fresh_dir("pass_times");
+  ghostfsi::Simulation sim(ghostfsi::load_case_file(
+      tg_case, {"fluid.dx=0.05", "time.t_end=0.2", "output.fields_every=0.1"}));
+  const ghostfsi::io::Summary s = sim.run({out, std::nullopt, false});
+  auto get = [&](const std::string& key) {
+    const auto* v = s.find(key);
+    EXPECT_NE(v, nullptr) << key;
+    return v ? std::get<double>(*v) : -1.0;
+  };
+  double total = 0.0;
+  for (const char* pass : ghostfsi::PassTimers::names) {
+    const double t = get(std::string("seconds_") + pass);
+    EXPECT_GE(t, 0.0) << pass;
+    total += t;
+  }
+  EXPECT_GT(get("seconds_fluid_pass"), 0.0);
+  EXPECT_LE(total, get("wall_seconds"));
+  const double steps = static_cast<double>(std::get<std::int64_t>(*s.find("steps")));
+  EXPECT_NEAR(get("particle_steps_per_second"),
+              400.0 * steps / (total - get("seconds_output")),
+              1e-9 * get("particle_steps_per_second"));
   fs::remove_all(out);
 }
 
