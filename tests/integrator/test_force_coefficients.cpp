@@ -19,12 +19,16 @@
 namespace ghostfsi {
 namespace {
 
-// The still-water tank with the floor's force as coefficients on rho = 1000, U = 2, L = 4.
-std::string tank_with_floor_force(const std::string& more = "") {
-  std::ifstream in(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/still_water.toml");
+std::string case_text(const std::string& name) {
+  std::ifstream in(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/" + name + ".toml");
   std::stringstream text;
   text << in.rdbuf();
-  return text.str() + R"(
+  return text.str();
+}
+
+// The still-water tank with the floor's force as coefficients on rho = 1000, U = 2, L = 4.
+std::string tank_with_floor_force(const std::string& more = "") {
+  return case_text("still_water") + R"(
 [[force]]
 name = "floor"
 bodies = ["bottom"]
@@ -32,12 +36,18 @@ coefficient = { density = 1000.0, velocity = 2.0, length = 4.0 }
 )" + more;
 }
 
-TEST(ForceCoefficients, AreTheForceOverHalfRhoUSquaredL) {
-  const Case c = testing::case_from_text(tank_with_floor_force());
+// Samples the probes of the scene of c into rec once: at t = 0, or at its end.
+void sample_scene(const Case& c, ProbeRecorder& rec, bool run_to_end = false) {
   Simulation sim(c);
   sim.initialise();
-  ProbeRecorder rec(c, ::testing::TempDir());
+  while (run_to_end && !sim.finished()) sim.step();
   rec.sample(sim);
+}
+
+TEST(ForceCoefficients, AreTheForceOverHalfRhoUSquaredL) {
+  const Case c = testing::case_from_text(tank_with_floor_force());
+  ProbeRecorder rec(c, ::testing::TempDir());
+  sample_scene(c, rec);
   const auto& row = rec.rows();
   const double fy = row[rec.column("floor.fy", "")];
   const double q = 0.5 * 1000.0 * 2.0 * 2.0 * 4.0;  // N/m per unit coefficient
@@ -75,13 +85,6 @@ strouhal = { length = 2.0, velocity = 0.15 }
   EXPECT_NEAR(std::get<double>(*s.find("cl_amplitude")), 0.1, 0.005);
 }
 
-std::string case_text(const std::string& name) {
-  std::ifstream in(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/" + name + ".toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Steady Poiseuille flow: the plates carry the whole driving force, M g_x = rho L W g_x
 // = 5e-8 N/m, nearly all as shear (9). Measured: total 4.99975e-8, viscous 4.932e-8, pressure
 // 6.7e-10 (1.35 %). The pressure part along the plates is the ghosts' hydrostatic state (29)
@@ -93,11 +96,8 @@ TEST(ForceCoefficients, PoiseuillePlatesCarryTheDrivingForceAsShear) {
 name = "plates"
 bodies = ["lower_plate", "upper_plate"]
 )");
-  Simulation sim(c);
-  sim.initialise();
-  while (!sim.finished()) sim.step();
   ProbeRecorder rec(c, ::testing::TempDir());
-  rec.sample(sim);
+  sample_scene(c, rec, true);
   const auto& row = rec.rows();
   const double fx = row[rec.column("plates.fx", "")];
   const double fxv = row[rec.column("plates.fx_viscous", "")];
@@ -111,10 +111,8 @@ bodies = ["lower_plate", "upper_plate"]
 
 TEST(ForceCoefficients, InviscidWallForceHasNoViscousPart) {
   const Case c = testing::case_from_text(tank_with_floor_force());
-  Simulation sim(c);
-  sim.initialise();
   ProbeRecorder rec(c, ::testing::TempDir());
-  rec.sample(sim);
+  sample_scene(c, rec);
   const auto& row = rec.rows();
   EXPECT_EQ(row[rec.column("floor.fy_viscous", "")], 0.0);
   EXPECT_EQ(row[rec.column("floor.fy_pressure", "")], row[rec.column("floor.fy", "")]);
