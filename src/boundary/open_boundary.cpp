@@ -123,17 +123,21 @@ void OpenBoundaries::update(sph::FluidState& s, double t, double dt) {
       }
     }
     if (outlet_) {
-      const bool beyond = x >= out_x && in_opening(s.y[i], outlet_->y_min, outlet_->y_max);
-      if (z == Zone::fluid && beyond) {
+      const bool in_y = in_opening(s.y[i], outlet_->y_min, outlet_->y_max);
+      if (z == Zone::fluid && x >= out_x && in_y) {
         z = Zone::outlet;
         if (count) counters_.mass_out += s.m[i];
-      } else if (z == Zone::outlet && !beyond) {
+      } else if (z == Zone::outlet && x < out_x) {
         z = Zone::fluid;  // back upstream: the plane is crossed the other way
         if (count) counters_.mass_out -= s.m[i];
       }
-      if (x >= out_end) {
-        // Past the buffer, whatever its zone: a particle that reached it outside the opening
-        // (sliding along a wall's face) has left the domain all the same.
+      // Past the buffer, whatever its zone: a particle that reached it outside the opening
+      // (sliding along a wall's face) has left the domain all the same. So has a buffer
+      // particle out through the opening's sides: its pressure is the outlet's, so a wall
+      // beside the buffer pushes it back no harder than p_out does, and at p = 0 the buffer's
+      // first row crept across the channel walls (4 mm over its 0.4 m at the airfoil case's
+      // dx = 0.1 m) and was taken back as fluid behind them.
+      if (x >= out_end || (z == Zone::outlet && !in_y)) {
         if (z == Zone::fluid && count) counters_.mass_out += s.m[i];
         removed_[i] = 1;
         any_removed = true;

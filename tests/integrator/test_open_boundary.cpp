@@ -8,6 +8,8 @@
 #include "case/case.hpp"
 #include "integrator/simulation.hpp"
 #include "io/summary.hpp"
+#include "sph/fluid_model.hpp"
+#include "sph/initial_state.hpp"
 
 namespace ghostfsi {
 namespace {
@@ -38,6 +40,28 @@ TEST(OpenBoundary, InflowProfileIsTheParabolaOfEq35WithTheRampOfEq36) {
   double sum = 0.0;
   for (int k = 0; k < n; ++k) sum += boundary::inflow_velocity(in, 0.41 * (k + 0.5) / n, 3.0);
   EXPECT_NEAR(sum / n, 1.0, 1e-5);
+}
+
+// A buffer particle that leaves the outlet buffer through its sides (across a channel wall,
+// which pushes it back only as hard as the outlet pressure does) leaves the scene; it is not
+// taken back as fluid behind the wall, and the outflow counted when it entered stays.
+TEST(OpenBoundary, OutletBufferParticleOutThroughTheSideLeavesTheScene) {
+  const Case c = open_channel({"fluid.dx=0.02", "analysis.flux_t_from=0"});
+  sph::FluidState s = sph::make_initial_state(c);
+  boundary::OpenBoundaries ob(c, sph::make_fluid_model(c.fluid));
+  ob.initialise(s);
+  std::size_t k = s.size();
+  for (std::size_t i = 0; i < s.size() && k == s.size(); ++i)
+    if (s.zone[i] == sph::Zone::outlet && s.y[i] < 0.02) k = i;
+  ASSERT_LT(k, s.size());
+  const std::int64_t id = s.id[k];
+  s.y[k] = -1e-4;  // 0.1 mm below the lower wall
+  const double out_before = ob.counters().mass_out;
+  const std::size_t n_before = s.size();
+  ob.update(s, 1.0, 1e-4);
+  EXPECT_EQ(s.size(), n_before - 1);
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_NE(s.id[i], id);
+  EXPECT_EQ(ob.counters().mass_out, out_before);
 }
 
 // Every kilogram is accounted for: the fluid's mass changes by what crossed the planes.
