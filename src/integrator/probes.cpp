@@ -67,8 +67,18 @@ void ProbeRecorder::add_analysis(io::Summary& summary) const {
     const double to = a.t_to > 0.0 ? a.t_to : std::numeric_limits<double>::infinity();
     auto o = a.periods > 0 ? analysis::analyse_oscillation(t, s, a.t_from, to, a.periods)
                            : analysis::analyse_steady(t, s, a.t_from, to);
-    if (a.smooth > 0.0 && a.periods > 0 && o.ok)
-      o.amplitude /= analysis::box_filter_gain(o.frequency, a.smooth);
+    if (a.smooth > 0.0 && a.periods > 0 && o.ok) {
+      // Where the window keeps less than half of a sine, the periods found are what leaked
+      // through it (noise), not the signal it was set for: no result rather than a wrong one.
+      // The mean is then the window's time average, with periods 0 as for a steady signal.
+      const double gain = analysis::box_filter_gain(o.frequency, a.smooth);
+      if (gain < 0.5) {
+        o = analysis::analyse_steady(t, s, a.t_from, to);
+        o.amplitude = std::numeric_limits<double>::quiet_NaN();
+      } else {
+        o.amplitude /= gain;
+      }
+    }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     summary.set(a.name + "_mean", o.ok ? o.mean : nan);
     summary.set(a.name + "_amplitude", o.ok ? o.amplitude : nan);

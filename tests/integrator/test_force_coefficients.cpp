@@ -118,6 +118,36 @@ TEST(ForceCoefficients, InviscidWallForceHasNoViscousPart) {
   EXPECT_EQ(row[rec.column("floor.fy_pressure", "")], row[rec.column("floor.fy", "")]);
 }
 
+// A 5 s moving average set for a 0.04 Hz shedding keeps 12 % of a 0.51 Hz wiggle: periods found
+// there are leaked noise, and the analysis says so (NaN) instead of St = 6.8; the mean is the
+// window's time average.
+TEST(ForceCoefficients, PeriodsTheSmoothingWindowRemovedGiveNoResult) {
+  const Case c = testing::case_from_text(tank_with_floor_force(R"(
+[[analysis.oscillation]]
+name = "cl"
+signal = "floor.cy"
+periods = 2
+smooth = 5.0
+strouhal = { length = 2.0, velocity = 0.15 }
+)"));
+  ProbeRecorder rec(c, ::testing::TempDir());
+  const std::size_t cols = rec.num_columns(), cy = rec.column("floor.cy", "");
+  std::vector<double> rows;
+  for (int k = 0; k <= 2000; ++k) {
+    std::vector<double> r(cols, 0.0);
+    r[0] = 0.1 * k;
+    r[cy] = 0.8 + 0.1 * std::sin(2.0 * M_PI * 0.51 * r[0]);
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  rec.resume(rows);
+  io::Summary s;
+  rec.add_analysis(s);
+  EXPECT_TRUE(std::isnan(std::get<double>(*s.find("strouhal"))));
+  EXPECT_TRUE(std::isnan(std::get<double>(*s.find("cl_amplitude"))));
+  EXPECT_NEAR(std::get<double>(*s.find("cl_mean")), 0.8, 1e-3);
+  EXPECT_EQ(std::get<std::int64_t>(*s.find("cl_periods")), 0);
+}
+
 TEST(ForceCoefficients, StrouhalOfASteadySignalIsACaseError) {
   EXPECT_THROW(testing::case_from_text(tank_with_floor_force(R"(
 [[analysis.oscillation]]
