@@ -20,3 +20,8 @@ endfunction()
 foreach(sub sph parallel case io integrator fem ghost boundary)
   add_subdirectory(${sub})
 endforeach()
+
+# The MPI domain decomposition (label "mpi", run under mpirun): only with -DGHOSTFSI_MPI=ON.
+if(GHOSTFSI_MPI)
+  add_subdirectory(mpi)
+endif()

@@ -10,6 +10,7 @@
 
 #include "case/case.hpp"
 #include "case/case_error.hpp"
+#include "ghostfsi/parallel/communicator.hpp"
 #include "integrator/simulation.hpp"
 
 namespace {
@@ -71,7 +72,25 @@ void print_scene(const ghostfsi::Case& c, const ghostfsi::Simulation& sim) {
 
 }  // namespace
 
+namespace {
+// With several ranks an error may be thrown on one of them only (a particle lost on its slab),
+// and the others would wait in the next collective forever: say which rank and stop them all.
+int fail(int code, const char* what, const char* prefix) {
+  const auto& comm = ghostfsi::parallel::Communicator::world();
+  if (comm.size() == 1) {
+    fmt::print(stderr, "ghostfsi: {}{}\n", prefix, what);
+    return code;
+  }
+  fmt::print(stderr, "ghostfsi: rank {} of {}: {}{}\n", comm.rank(), comm.size(), prefix, what);
+#ifdef GHOSTFSI_HAVE_MPI
+  comm.abort(code);
+#endif
+  return code;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  ghostfsi::parallel::MpiSession mpi(argc, argv);
   CLI::App app{"GhostFSI: coupled FEM-SPH fluid-structure interaction (Long et al. 2017)"};
   app.require_subcommand(0, 1);
   bool version = false;
@@ -123,16 +142,13 @@ int main(int argc, char** argv) {
     opt.progress = !quiet;
     ghostfsi::Simulation sim(std::move(c));
     const auto summary = sim.run(opt);
-    fmt::print("{}", summary.json());
+    if (ghostfsi::parallel::Communicator::world().is_root()) fmt::print("{}", summary.json());
     return 0;
   } catch (const ghostfsi::CaseError& e) {
-    fmt::print(stderr, "ghostfsi: error: {}\n", e.what());
-    return 2;
+    return fail(2, e.what(), "error: ");
   } catch (const ghostfsi::SimulationError& e) {
-    fmt::print(stderr, "ghostfsi: simulation failed: {}\n", e.what());
-    return 3;
+    return fail(3, e.what(), "simulation failed: ");
   } catch (const std::exception& e) {
-    fmt::print(stderr, "ghostfsi: error: {}\n", e.what());
-    return 1;
+    return fail(1, e.what(), "error: ");
   }
 }

@@ -235,8 +235,101 @@ void Structure::place_prescribed(double t) {
 
 void Structure::compute_internal_forces() {
   ++passes_;
-  if (!pass_(blocks_, x_, y_, fint_x_, fint_y_))
+  const bool ok = comm_ ? distributed_internal_forces() : pass_(blocks_, x_, y_, fint_x_, fint_y_);
+  if (!ok)
     throw SimulationError("structure: an element turned inside out (J <= 0); reduce the step");
+}
+
+std::vector<std::array<int, 4>> Structure::deformable_quads() const {
+  std::vector<std::array<int, 4>> q;
+  for (const auto& b : blocks_) q.insert(q.end(), b.quads.begin(), b.quads.end());
+  return q;
+}
+
+void Structure::distribute(const parallel::Communicator& comm, const std::vector<int>& part) {
+  if (part.size() != static_cast<std::size_t>(num_elements()))
+    throw std::invalid_argument("structure: the partition does not fit the deformable elements");
+  comm_ = &comm;
+  local_blocks_.clear();
+  local_index_.clear();
+  std::size_t e_global = 0;
+  for (const auto& b : blocks_) {
+    ElementBlock lb = b;
+    lb.quads.clear();
+    lb.geo.clear();
+    lb.alpha.clear();
+    std::vector<int> idx;
+    for (std::size_t e = 0; e < b.quads.size(); ++e, ++e_global) {
+      if (part[e_global] != comm.rank()) continue;
+      lb.quads.push_back(b.quads[e]);
+      lb.geo.push_back(b.geo[e]);
+      lb.alpha.push_back(b.alpha[e]);
+      idx.push_back(static_cast<int>(e));
+    }
+    local_blocks_.push_back(std::move(lb));
+    local_index_.push_back(std::move(idx));
+  }
+  deformable_ranges_.clear();
+  std::size_t n = 1;  // + the flag of an inverted element
+  for (const auto& body : bodies_) {
+    if (body.kind != BodyKind::kDeformable) continue;
+    deformable_ranges_.push_back({body.node_begin, body.node_end});
+    n += 2 * static_cast<std::size_t>(body.node_end - body.node_begin);
+  }
+  reduce_.assign(n, 0.0);
+  local_pass_.min_parallel_elements = pass_.min_parallel_elements;
+}
+
+int Structure::owned_elements() const {
+  if (!comm_) return num_elements();
+  int n = 0;
+  for (const auto& b : local_blocks_) n += static_cast<int>(b.quads.size());
+  return n;
+}
+
+// This rank's elements into zeroed nodal forces, then the sum over ranks: a shared node gets
+// each rank's part, added in rank order (so not in the serial element order: round-off apart).
+bool Structure::distributed_internal_forces() {
+  for (const auto& r : deformable_ranges_) {
+    std::fill(fint_x_.begin() + r[0], fint_x_.begin() + r[1], 0.0);
+    std::fill(fint_y_.begin() + r[0], fint_y_.begin() + r[1], 0.0);
+  }
+  const bool ok = local_pass_(local_blocks_, x_, y_, fint_x_, fint_y_);
+  std::size_t k = 0;
+  for (const auto& r : deformable_ranges_) {
+    for (int i = r[0]; i < r[1]; ++i) {
+      reduce_[k++] = fint_x_[i];
+      reduce_[k++] = fint_y_[i];
+    }
+  }
+  reduce_[k] = ok ? 0.0 : 1.0;
+  comm_->sum(reduce_.data(), reduce_.size());
+  k = 0;
+  for (const auto& r : deformable_ranges_) {
+    for (int i = r[0]; i < r[1]; ++i) {
+      fint_x_[i] = reduce_[k++];
+      fint_y_[i] = reduce_[k++];
+    }
+  }
+  return reduce_[k] == 0.0;
+}
+
+void Structure::gather_element_state() {
+  if (!comm_) return;
+  std::vector<double> all;
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    for (auto& a : blocks_[b].alpha) a.fill(0.0);
+    for (std::size_t l = 0; l < local_index_[b].size(); ++l)
+      blocks_[b].alpha[local_index_[b][l]] = local_blocks_[b].alpha[l];
+    for (const auto& a : blocks_[b].alpha) all.insert(all.end(), a.begin(), a.end());
+  }
+  comm_->sum(all.data(), all.size());  // one rank holds each value, the others add zeros: exact
+  std::size_t k = 0;
+  for (auto& b : blocks_) {
+    for (auto& a : b.alpha) {
+      for (double& v : a) v = all[k++];
+    }
+  }
 }
 
 int Structure::add_point_probe(double px, double py) {
@@ -332,6 +425,10 @@ void Structure::set_state(const std::vector<double>& state) {
       std::copy(it, it + 4, a.begin());
       it += 4;
     }
+  }
+  for (std::size_t b = 0; b < local_blocks_.size(); ++b) {
+    for (std::size_t l = 0; l < local_index_[b].size(); ++l)
+      local_blocks_[b].alpha[l] = blocks_[b].alpha[local_index_[b][l]];
   }
 }
 

@@ -11,6 +11,7 @@
 #include "fem/internal_force.hpp"
 #include "fem/segments.hpp"
 #include "fem/structure_spec.hpp"
+#include "ghostfsi/parallel/communicator.hpp"
 
 namespace ghostfsi::fem {
 
@@ -94,6 +95,20 @@ class Structure {
   [[nodiscard]] std::vector<double> state() const;
   void set_state(const std::vector<double>& state);
 
+  // Splits the internal-force pass (2) among the ranks of comm: this rank computes the
+  // elements whose entry of part (one per deformable element, in the order of
+  // deformable_quads()) is its rank, and the nodal forces, shared nodes included, are summed
+  // over the ranks. Every rank still holds and advances the whole structure, so the rest of
+  // the solver sees no difference. Never called in a single-rank run.
+  void distribute(const parallel::Communicator& comm, const std::vector<int>& part);
+  [[nodiscard]] bool distributed() const { return comm_ != nullptr; }
+  // Every deformable quad (global node ids), blocks in order: the graph METIS partitions.
+  [[nodiscard]] std::vector<std::array<int, 4>> deformable_quads() const;
+  // Brings the enhanced-strain parameters of every element to every rank; call before
+  // state(), strain_energy() or nodal_cauchy_stress() in a distributed run (a no-op otherwise).
+  void gather_element_state();
+  [[nodiscard]] int owned_elements() const;  // elements this rank computes
+
   [[nodiscard]] long internal_force_passes() const { return passes_; }
   // Element count from which the internal-force pass uses all OpenMP threads (default 512).
   void set_min_parallel_elements(int n) { pass_.min_parallel_elements = n; }
@@ -118,6 +133,7 @@ class Structure {
   void place_prescribed(double t);
   void compute_internal_forces();
   void drop_buried_segments(const std::vector<int>& quad_body);
+  bool distributed_internal_forces();
 
   std::vector<Body> bodies_;
   std::vector<ElementBlock> blocks_;
@@ -136,6 +152,14 @@ class Structure {
   int last_substeps_ = 0;
   double pending_h_ = 0.0;                 // the sub-step begin_step left open for end_step
   std::vector<double> vx_half_, vy_half_;  // its half-step velocities
+  // Distributed internal forces (distribute()): this rank's elements of each block, their
+  // index in the block, the deformable node ranges that are summed, and the sum's buffer.
+  const parallel::Communicator* comm_ = nullptr;
+  std::vector<ElementBlock> local_blocks_;
+  std::vector<std::vector<int>> local_index_;
+  std::vector<std::array<int, 2>> deformable_ranges_;
+  InternalForcePass local_pass_;
+  std::vector<double> reduce_;
 };
 
 }  // namespace ghostfsi::fem
