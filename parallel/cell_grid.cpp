@@ -32,6 +32,7 @@ CellGrid::CellGrid(const GridSpec& spec) : spec_(spec) {
   inv_cx_ = 1.0 / cx_;
   inv_cy_ = 1.0 / cy_;
   start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  owned_end_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
 }
 
 int CellGrid::cell_x(double x) const {
@@ -47,7 +48,7 @@ int CellGrid::cell_y(double y) const {
   return j;
 }
 
-bool CellGrid::bin(const double* x, const double* y, std::size_t n) {
+bool CellGrid::bin(const double* x, const double* y, std::size_t n, std::size_t n_owned) {
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
   cell_of_.resize(n);
   order_.resize(n);
@@ -67,7 +68,12 @@ bool CellGrid::bin(const double* x, const double* y, std::size_t n) {
   // Stable placement: particles keep their relative order inside a cell, so a restart
   // from a checkpoint written in sorted order reproduces the same order bit for bit.
   fill_.assign(start_.begin(), start_.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) order_[fill_[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+  for (std::size_t k = 0; k < n_owned; ++k)
+    order_[fill_[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+  // Where each cell's owned points end and its halo points (if any) begin.
+  std::copy(fill_.begin(), fill_.end(), owned_end_.begin());
+  for (std::size_t k = n_owned; k < n; ++k)
+    order_[fill_[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
   return true;
 }
 

@@ -1,1 +1,1 @@
-target_sources(ghostfsi_core PRIVATE simulation.cpp probes.cpp)
+target_sources(ghostfsi_core PRIVATE simulation.cpp probes.cpp fluid_decomposition.cpp)

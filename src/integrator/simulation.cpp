@@ -18,6 +18,7 @@
 #include "ghostfsi/kernels/smoothing_kernel.hpp"
 #include "ghostfsi/kernels/time_step.hpp"
 #include "ghostfsi/kernels/wcsph.hpp"
+#include "ghostfsi/parallel/element_partition.hpp"
 #include "ghostfsi/parallel/inline.hpp"
 #include "ghostfsi/parallel/neighbour_loop.hpp"
 #include "integrator/probes.hpp"
@@ -47,8 +48,17 @@ parallel::GridSpec grid_spec_for(const Case& c) {
 }
 }  // namespace
 
-Simulation::Simulation(Case c) : case_(std::move(c)), model_(sph::make_fluid_model(case_.fluid)) {
+Simulation::Simulation(Case c) : Simulation(std::move(c), parallel::Communicator::world()) {}
+
+Simulation::Simulation(Case c, const parallel::Communicator& comm)
+    : case_(std::move(c)), comm_(&comm), model_(sph::make_fluid_model(case_.fluid)) {
+  if (comm.size() > 1) check_supported_across_ranks();
   if (case_.structure) structure_.emplace(*case_.structure);
+  if (structure_ && structure_->has_deformable() && comm.size() > 1) {
+    structure_->distribute(
+        comm, parallel::partition_elements(structure_->deformable_quads(), structure_->num_nodes(),
+                                           comm.size()));
+  }
   for (const auto& p : case_.probes) {
     if (p.body.empty()) {
       structure_probes_.push_back(-1);
@@ -70,9 +80,44 @@ Simulation::Simulation(Case c) : case_(std::move(c)), model_(sph::make_fluid_mod
                                 case_.file, 2.0 * case_.fluid.h(), e.what()));
   }
   s_ = sph::make_initial_state(case_);
+  if (comm.size() > 1) {
+    decomp_ =
+        FluidDecomposition(comm, case_.domain.x_min, case_.domain.x_max, case_.domain.periodic_x,
+                           kernels::CubicSpline::support_over_h * case_.fluid.h());
+    try {
+      decomp_.initialise(s_);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(fmt::format("{}: {}", case_.file, e.what()));
+    }
+  }
   open_ = boundary::OpenBoundaries(case_, model_);
   open_.initialise(s_);
   setup_walls();
+}
+
+// What the decomposition does not carry across ranks yet: stop with the key rather than give
+// wrong results.
+void Simulation::check_supported_across_ranks() const {
+  auto refuse = [&](const std::string& key, const std::string& why) {
+    throw CaseError(
+        fmt::format("{}: {} is not supported on {} MPI ranks yet ({}); run it on one "
+                    "rank or without MPI",
+                    case_.file, key, comm_->size(), why));
+  };
+  if (case_.inlet || case_.outlet)
+    refuse("[inlet] / [outlet]", "open-boundary buffers and their counters are per rank");
+  if (case_.structure && case_.boundary.method == BoundaryMethod::mirror)
+    refuse("boundary.method = \"mirror\"", "only the ghost method was checked across ranks");
+  if (case_.boundary.consistent_pressure)
+    refuse("boundary.ghost_pressure = \"consistent\"", "not checked across ranks");
+}
+
+// Drops the halo copies and rebins this rank's own particles, which are in cell order already
+// (so the order is the identity): the grid then fits the state again for probes and output.
+void Simulation::detach_halo() {
+  if (!decomp_.active()) return;
+  decomp_.detach_halo(s_);
+  (void)grid_.bin(s_.x.data(), s_.y.data(), s_.size());
 }
 
 void Simulation::setup_walls() {
@@ -128,7 +173,7 @@ void Simulation::apply_segment_forces_to_structure() {
 
 void Simulation::evaluate_rates(double dt) {
   const std::size_t n = s_.size();
-  if (!grid_.bin(s_.x.data(), s_.y.data(), n)) {
+  if (!grid_.bin(s_.x.data(), s_.y.data(), n, decomp_.active() ? s_.n_owned : n)) {
     const std::size_t k = grid_.first_outside();
     throw SimulationError(fmt::format(
         "fluid particle {} left the domain at ({:.6g}, {:.6g}) m at t = {:.6g} s, step {}; "
@@ -136,6 +181,7 @@ void Simulation::evaluate_rates(double dt) {
         s_.id[k], s_.x[k], s_.y[k], t_, step_));
   }
   s_.permute(grid_.order(), reorder_scratch_);
+  decomp_.after_permute(grid_.order());
   vxe_.resize(n);
   vye_.resize(n);
   rhoe_.resize(n);
@@ -180,6 +226,10 @@ void Simulation::evaluate_rates(double dt) {
     boundary::ghost_pass(case_.fluid.kernel, grid_, walls_, model_, ghost_settings_, gin, out,
                          s_.id.data(), ghost_ws_);
   }
+  // Each rank's segment forces come from its own particles (halo particles are outside the
+  // passes' loops); summed, every rank applies the same forces to its copy of the structure.
+  comm_->sum(ghost_ws_.seg_fx.data(), ghost_ws_.seg_fx.size());
+  comm_->sum(ghost_ws_.seg_fy.data(), ghost_ws_.seg_fy.size());
   momentum_residual_max_ = std::max(momentum_residual_max_, momentum_residual());
 }
 
@@ -187,7 +237,7 @@ void Simulation::evaluate_rates(double dt) {
 // the segments get, sum F_s, cancel; relative to sum m_i |a_i - g|. Before the buffers of open
 // boundaries replace their particles' rates.
 double Simulation::momentum_residual() const {
-  const std::size_t n = s_.size();
+  const std::size_t n = s_.n_owned;  // without the halo, whose rates are not computed here
   double px = 0.0, py = 0.0, scale = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : px, py, scale) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
@@ -195,6 +245,13 @@ double Simulation::momentum_residual() const {
     px += s_.m[i] * ax;
     py += s_.m[i] * ay;
     scale += s_.m[i] * std::hypot(ax, ay);
+  }
+  if (comm_->size() > 1) {
+    double sums[3] = {px, py, scale};
+    comm_->sum(sums, 3);
+    px = sums[0];
+    py = sums[1];
+    scale = sums[2];
   }
   for (std::size_t k = 0; k < ghost_ws_.seg_fx.size(); ++k) {
     px += ghost_ws_.seg_fx[k];
@@ -224,6 +281,18 @@ void Simulation::update_pressure_and_limits() {
     if (!std::isfinite(v2 + a2 + s_.rho[i] + s_.x[i] + s_.y[i])) bad = std::min(bad, i);
     v2max = std::max(v2max, v2);
     a2max = std::max(a2max, a2);
+  }
+  if (comm_->size() > 1) {
+    // The step limit is global; a non-finite state anywhere stops every rank.
+    double m[3] = {v2max, a2max, bad < n ? 1.0 : 0.0};
+    comm_->max(m, 3);
+    v2max = m[0];
+    a2max = m[1];
+    if (m[2] > 0.0 && bad == n) {
+      throw SimulationError(
+          fmt::format("NaN or infinity in the fluid state on another rank at t = {:.6g} s, step {}",
+                      t_, step_));
+    }
   }
   if (bad < n) {
     throw SimulationError(fmt::format(
@@ -261,7 +330,9 @@ void Simulation::initialise() {
   }
   update_pressure_and_limits();
   dt_next_ = stable_dt();
+  decomp_.attach_halo(s_);
   evaluate_rates(0.0);
+  detach_halo();
   if (open_.active()) open_.impose_rates(s_);
   update_pressure_and_limits();
   dt_next_ = stable_dt();
@@ -315,7 +386,8 @@ void Simulation::step() {
       // (14), omega = 1 as in the paper; the boundary particles' sums are those of this step's
       // wall pass, at the same positions (a ghost's density offset depends on geometry only; a
       // mirror particle's carries its source's predicted density of the evaluation, off by
-      // O(dt^2)).
+      // O(dt^2)). The halo copies first get their owners' densities of the end of the step.
+      decomp_.refresh_halo(s_.rho);
       sph::correct_density(case_.fluid.kernel, grid_, model_.h, 1.0, s_.x.data(), s_.y.data(),
                            s_.m.data(), s_.rho.data(),
                            has_walls_ ? ghost_ws_.filter_w.data() : nullptr,
@@ -323,6 +395,7 @@ void Simulation::step() {
                            has_walls_ ? &walls_ : nullptr);
       s_.rho.swap(rhoe_);
     }
+    detach_halo();
     if (open_.active()) open_.update(s_, t_, dt);
     update_pressure_and_limits();
   }
@@ -347,10 +420,14 @@ void Simulation::advance_fluid(double dt) {
     s_.x[i] = x;
     s_.y[i] = y;
   }
+  // On several ranks: particles that drifted out of the slab move, then the halo is added.
+  decomp_.migrate(s_);
+  decomp_.attach_halo(s_);
   evaluate_rates(dt);
   if (open_.active()) open_.impose_rates(s_);
-#pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::size_t n1 = s_.size();  // n, unless particles migrated or a halo came
+#pragma omp parallel for schedule(static) if (static_cast <long>(n1) > parallel::kMinParallelStream)
+  for (std::size_t i = 0; i < n1; ++i) {
     s_.vx[i] += half * s_.ax[i];
     s_.vy[i] += half * s_.ay[i];
     s_.rho[i] += half * s_.drho[i];
@@ -358,18 +435,19 @@ void Simulation::advance_fluid(double dt) {
 }
 
 std::array<double, 2> Simulation::momentum() const {
-  double px = 0.0, py = 0.0;
+  double p[2] = {0.0, 0.0};
   for (std::size_t i = 0; i < s_.n_owned; ++i) {
-    px += s_.m[i] * s_.vx[i];
-    py += s_.m[i] * s_.vy[i];
+    p[0] += s_.m[i] * s_.vx[i];
+    p[1] += s_.m[i] * s_.vy[i];
   }
-  return {px, py};
+  comm_->sum(p, 2);
+  return {p[0], p[1]};
 }
 
 double Simulation::momentum_scale() const {
   double sum = 0.0;
   for (std::size_t i = 0; i < s_.n_owned; ++i) sum += s_.m[i] * std::hypot(s_.vx[i], s_.vy[i]);
-  return sum;
+  return comm_->sum(sum);
 }
 
 double Simulation::kinetic_energy() const {
@@ -377,7 +455,7 @@ double Simulation::kinetic_energy() const {
   for (std::size_t i = 0; i < s_.n_owned; ++i) {
     e += 0.5 * s_.m[i] * (s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i]);
   }
-  return e;
+  return comm_->sum(e);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -635,6 +713,13 @@ void Simulation::add_analysis(io::Summary& s) const {
 }
 
 io::Summary Simulation::run(const RunOptions& opt) {
+  if (comm_->size() > 1) {
+    throw CaseError(fmt::format(
+        "{}: ghostfsi run on {} MPI ranks: the gathered output (fields, probes, summary, "
+        "checkpoint from all ranks) is not written yet (issue 7, step 5); the decomposed time "
+        "loop is exercised by tests/mpi",
+        case_.file, comm_->size()));
+  }
   const auto wall0 = std::chrono::steady_clock::now();
   const fs::path out = opt.out_dir;
   fs::create_directories(out);

@@ -23,6 +23,8 @@
 #include "case/case.hpp"
 #include "fem/structure.hpp"
 #include "ghostfsi/parallel/cell_grid.hpp"
+#include "ghostfsi/parallel/communicator.hpp"
+#include "integrator/fluid_decomposition.hpp"
 #include "io/summary.hpp"
 #include "sph/fluid_model.hpp"
 #include "sph/fluid_state.hpp"
@@ -38,6 +40,9 @@ struct RunOptions {
 class Simulation {
  public:
   explicit Simulation(Case c);
+  // On the ranks of comm: the fluid in slabs along x, the structure replicated with its
+  // internal forces split by a METIS partition (a single rank: exactly the serial solver).
+  Simulation(Case c, const parallel::Communicator& comm);
 
   void initialise();  // rates at t = 0
   void step();        // one time step; throws SimulationError on NaN or a lost particle
@@ -67,9 +72,12 @@ class Simulation {
   // Handle of the structure point probe of case probe k (-1 for a fluid probe).
   [[nodiscard]] int structure_probe(std::size_t k) const { return structure_probes_[k]; }
 
+  // Sums over every rank's particles (collective calls in a run on several ranks).
   [[nodiscard]] std::array<double, 2> momentum() const;
   [[nodiscard]] double kinetic_energy() const;
   [[nodiscard]] double momentum_scale() const;  // sum m |v|, to make momentum errors relative
+  [[nodiscard]] const parallel::Communicator& communicator() const { return *comm_; }
+  [[nodiscard]] const FluidDecomposition& decomposition() const { return decomp_; }
 
   // The metrics the case's analysis blocks ask for, evaluated on the current state.
   void add_analysis(io::Summary& s) const;
@@ -95,8 +103,12 @@ class Simulation {
   [[nodiscard]] double stable_dt() const;
   [[nodiscard]] double momentum_residual() const;
   void count_penetrations();
+  void check_supported_across_ranks() const;
+  void detach_halo();
 
   Case case_;
+  const parallel::Communicator* comm_;
+  FluidDecomposition decomp_;  // inactive on one rank
   std::optional<fem::Structure> structure_;
   std::vector<int> structure_probes_;
   // Walls: the structure's wetted segments as the fluid sees them.

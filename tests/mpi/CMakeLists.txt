@@ -19,3 +19,4 @@ function(ghostfsi_add_mpi_test name)
 endfunction()
 
 ghostfsi_add_mpi_test(test_mpi_fem test_mpi_fem.cpp)
+ghostfsi_add_mpi_test(test_mpi_fluid test_mpi_fluid.cpp)

@@ -126,3 +126,42 @@ TEST(CellGrid, RejectsAPeriodicBoxShorterThanThreeCells) {
 }
 
 }  // namespace
+
+namespace {
+
+// A rank's halo (points from n_owned on) is binned after the owned points of each cell:
+// cell_end() stops before it, cell_end_all() and the neighbour ranges include it.
+TEST(CellGrid, HaloPointsComeAfterTheOwnedOnesOfTheirCell) {
+  GridSpec g;
+  g.min_cell = 0.25;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> x(200), y(200);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    x[k] = u(rng);
+    y[k] = u(rng);
+  }
+  const std::size_t n_owned = 150;
+  CellGrid grid(g);
+  ASSERT_TRUE(grid.bin(x.data(), y.data(), x.size(), n_owned));
+  std::size_t owned = 0, all = 0;
+  for (int c = 0; c < grid.nx() * grid.ny(); ++c) {
+    for (auto k = grid.cell_begin(c); k < grid.cell_end(c); ++k) {
+      EXPECT_LT(grid.order()[k], n_owned);
+      ++owned;
+    }
+    for (auto k = grid.cell_end(c); k < grid.cell_end_all(c); ++k) {
+      EXPECT_GE(grid.order()[k], n_owned);
+    }
+    all += grid.cell_end_all(c) - grid.cell_begin(c);
+  }
+  EXPECT_EQ(owned, n_owned);
+  EXPECT_EQ(all, x.size());
+  // Without a halo both ends are the same, and the order is that of bin() without n_owned.
+  CellGrid plain(g);
+  ASSERT_TRUE(plain.bin(x.data(), y.data(), x.size()));
+  for (int c = 0; c < plain.nx() * plain.ny(); ++c)
+    EXPECT_EQ(plain.cell_end(c), plain.cell_end_all(c));
+}
+
+}  // namespace

@@ -30,7 +30,12 @@ class CellGrid {
 
   // Bins n points; afterwards order()[k] is the index (in the input) of the k-th sorted point.
   // Returns false (and bins nothing) if a point lies outside a non-periodic box.
-  bool bin(const double* x, const double* y, std::size_t n);
+  // Points from n_owned on are a rank's halo (copies of other ranks' particles, MPI builds):
+  // binned and seen by the neighbour ranges like the others, but the stable sort puts them
+  // after the owned points of their cell and cell_end() stops before them, so the passes,
+  // which loop over [cell_begin, cell_end), compute and count owned particles only.
+  bool bin(const double* x, const double* y, std::size_t n) { return bin(x, y, n, n); }
+  bool bin(const double* x, const double* y, std::size_t n, std::size_t n_owned);
 
   [[nodiscard]] const std::vector<std::uint32_t>& order() const { return order_; }
   [[nodiscard]] int nx() const { return nx_; }
@@ -43,7 +48,9 @@ class CellGrid {
   [[nodiscard]] int cell_x(double x) const;
   [[nodiscard]] int cell_y(double y) const;
   [[nodiscard]] std::uint32_t cell_begin(int c) const { return start_[c]; }
-  [[nodiscard]] std::uint32_t cell_end(int c) const { return start_[c + 1]; }
+  // End of the cell's owned points; the same as cell_end_all() without a halo.
+  [[nodiscard]] std::uint32_t cell_end(int c) const { return owned_end_[c]; }
+  [[nodiscard]] std::uint32_t cell_end_all(int c) const { return start_[c + 1]; }
 
   // The neighbour ranges of cell (ix, iy): at most 9, written to out; returns how many.
   // Cells of one row that need no wrap are merged into one range (sorted row-major).
@@ -60,7 +67,8 @@ class CellGrid {
   GridSpec spec_{};
   int nx_ = 0, ny_ = 0;
   double cx_ = 0.0, cy_ = 0.0, inv_cx_ = 0.0, inv_cy_ = 0.0;
-  std::vector<std::uint32_t> start_;  // nx*ny + 1 offsets into the sorted order
+  std::vector<std::uint32_t> start_;      // nx*ny + 1 offsets into the sorted order
+  std::vector<std::uint32_t> owned_end_;  // per cell: end of its owned points
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> cell_of_;
   std::vector<std::uint32_t> fill_;

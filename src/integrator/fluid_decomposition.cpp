@@ -1,0 +1,176 @@
+#include "integrator/fluid_decomposition.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace ghostfsi {
+
+namespace {
+// A particle travels as one double per array of FluidState, the integers bit-copied.
+template <class T>
+double pack(const T& v) {
+  static_assert(sizeof(T) <= sizeof(double));
+  double d = 0.0;
+  std::memcpy(&d, &v, sizeof(T));
+  return d;
+}
+template <class T>
+T unpack(double d) {
+  T v;
+  std::memcpy(&v, &d, sizeof(T));
+  return v;
+}
+}  // namespace
+
+FluidDecomposition::FluidDecomposition(const parallel::Communicator& comm, double x_min,
+                                       double x_max, bool periodic_x, double support)
+    : comm_(&comm), x_min_(x_min), x_max_(x_max), support_(support), periodic_(periodic_x) {
+  sph::FluidState probe;
+  probe.for_each_array([this](auto&) { ++fields_; });
+  send_.resize(comm.size());
+  send_idx_.resize(comm.size());
+}
+
+int FluidDecomposition::owner(double x) const {
+  // cuts_[r] <= x < cuts_[r + 1]; x_max itself belongs to the last slab.
+  const auto it = std::upper_bound(cuts_.begin() + 1, cuts_.end() - 1, x);
+  return static_cast<int>(it - (cuts_.begin() + 1));
+}
+
+void FluidDecomposition::initialise(sph::FluidState& s) {
+  if (!active()) return;
+  const int p = comm_->size();
+  std::vector<double> xs(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(s.n_owned));
+  std::sort(xs.begin(), xs.end());
+  cuts_.assign(p + 1, x_min_);
+  cuts_[p] = x_max_;
+  for (int r = 1; r < p; ++r) {
+    // Between the k-th and (k+1)-th smallest x: equal counts, a cut between lattice columns.
+    const std::size_t k = xs.size() * static_cast<std::size_t>(r) / static_cast<std::size_t>(p);
+    cuts_[r] =
+        k == 0 || k >= xs.size() ? x_min_ + (x_max_ - x_min_) * r / p : 0.5 * (xs[k - 1] + xs[k]);
+  }
+  for (int r = 0; r < p; ++r) {
+    // A halo from the adjacent slabs only: every slab at least one support radius wide.
+    if (cuts_[r + 1] - cuts_[r] < support_) {
+      throw std::invalid_argument(fmt::format(
+          "{} ranks cut the fluid into slabs along x as narrow as {:.4g} m (rank {}: {:.6g} to "
+          "{:.6g} m), less than the kernel support 2h = {:.4g} m; run on fewer ranks",
+          p, cuts_[r + 1] - cuts_[r], r, cuts_[r], cuts_[r + 1], support_));
+    }
+  }
+  flag_.assign(s.size(), 0);
+  for (std::size_t i = 0; i < s.size(); ++i) flag_[i] = owner(s.x[i]) != comm_->rank();
+  s.remove_flagged(flag_);
+}
+
+void FluidDecomposition::send_record(sph::FluidState& s, std::size_t i,
+                                     std::vector<double>& buf) const {
+  s.for_each_array([&](auto& a) { buf.push_back(pack(a[i])); });
+}
+
+void FluidDecomposition::append_records(sph::FluidState& s, const std::vector<double>& recv) const {
+  const std::size_t n0 = s.size();
+  const std::size_t m = recv.size() / static_cast<std::size_t>(fields_);
+  const std::size_t owned = s.n_owned;
+  int f = 0;
+  s.for_each_array([&](auto& a) {
+    using T = typename std::decay_t<decltype(a)>::value_type;
+    a.resize(n0 + m);
+    for (std::size_t j = 0; j < m; ++j) a[n0 + j] = unpack<T>(recv[j * fields_ + f]);
+    ++f;
+  });
+  s.n_owned = owned;
+}
+
+void FluidDecomposition::migrate(sph::FluidState& s) {
+  if (!active()) return;
+  const int me = comm_->rank();
+  for (auto& b : send_) b.clear();
+  const std::size_t n = s.size();
+  flag_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int r = owner(s.x[i]);
+    if (r == me) continue;
+    flag_[i] = 1;
+    send_record(s, i, send_[r]);
+  }
+  s.remove_flagged(flag_);
+  comm_->exchange(send_, recv_, recv_counts_);
+  s.n_owned = s.size();
+  append_records(s, recv_);
+  s.n_owned = s.size();
+}
+
+void FluidDecomposition::attach_halo(sph::FluidState& s) {
+  if (!active()) return;
+  const int me = comm_->rank(), p = comm_->size();
+  const double lo = cuts_[me], hi = cuts_[me + 1];
+  // The neighbours across each edge (-1: a wall or the domain's end, no neighbour).
+  const int left = me > 0 ? me - 1 : (periodic_ ? p - 1 : -1);
+  const int right = me + 1 < p ? me + 1 : (periodic_ ? 0 : -1);
+  for (auto& b : send_) b.clear();
+  for (auto& l : send_idx_) l.clear();
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = s.x[i];
+    const bool to_left = left >= 0 && x - lo < support_;
+    const bool to_right = right >= 0 && hi - x < support_;
+    // On two ranks in a periodic domain both neighbours are the same rank: one copy, which
+    // its periodic cell grid sees across both edges.
+    if (to_left) {
+      send_idx_[left].push_back(static_cast<std::uint32_t>(i));
+      send_record(s, i, send_[left]);
+    }
+    if (to_right && !(to_left && right == left)) {
+      send_idx_[right].push_back(static_cast<std::uint32_t>(i));
+      send_record(s, i, send_[right]);
+    }
+  }
+  comm_->exchange(send_, recv_, recv_counts_);
+  s.n_owned = n;
+  append_records(s, recv_);
+  const std::size_t m = s.size() - n;
+  halo_pos_.resize(m);
+  for (std::size_t j = 0; j < m; ++j) halo_pos_[j] = static_cast<std::uint32_t>(n + j);
+  is_halo_.assign(s.size(), 0);
+  std::fill(is_halo_.begin() + static_cast<std::ptrdiff_t>(n), is_halo_.end(), 1);
+}
+
+void FluidDecomposition::after_permute(const std::vector<std::uint32_t>& order) {
+  if (!active()) return;
+  inverse_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) inverse_[order[k]] = static_cast<std::uint32_t>(k);
+  for (auto& l : send_idx_) {
+    for (auto& i : l) i = inverse_[i];
+  }
+  for (auto& i : halo_pos_) i = inverse_[i];
+  flag_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) flag_[k] = is_halo_[order[k]];
+  is_halo_.swap(flag_);
+}
+
+void FluidDecomposition::refresh_halo(std::vector<double>& field) {
+  if (!active()) return;
+  for (std::size_t r = 0; r < send_.size(); ++r) {
+    send_[r].clear();
+    for (const auto i : send_idx_[r]) send_[r].push_back(field[i]);
+  }
+  comm_->exchange(send_, recv_, recv_counts_);
+  if (recv_.size() != halo_pos_.size())
+    throw std::logic_error("FluidDecomposition: halo refresh does not match the halo");
+  for (std::size_t j = 0; j < halo_pos_.size(); ++j) field[halo_pos_[j]] = recv_[j];
+}
+
+void FluidDecomposition::detach_halo(sph::FluidState& s) {
+  if (!active()) return;
+  s.remove_flagged(is_halo_);
+  halo_pos_.clear();
+  for (auto& l : send_idx_) l.clear();
+  is_halo_.clear();
+}
+
+}  // namespace ghostfsi

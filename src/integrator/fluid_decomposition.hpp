@@ -1,0 +1,74 @@
+// The fluid split among ranks in slabs along x (one per rank, cut by particle count), with
+// halo copies of the particles within one support radius of a slab's edges (periodically
+// wrapped when the domain is periodic in x) and particles migrating to the rank whose slab
+// they drifted into. Inactive (every call a no-op) on one rank, so a single-rank run is the
+// serial code path bit for bit.
+//
+// Life of the halo inside a step (see Simulation::step):
+//   migrate -> attach_halo -> [bin + permute, after_permute] -> evaluation -> refresh_halo(rho)
+//   before the density filter -> detach_halo.
+// Between steps the state holds this rank's particles only (n_owned == size()), in cell order.
+// The halo particles are appended after the owned ones before binning; the cell grid's stable
+// sort keeps them after the owned particles of each cell, and CellGrid::cell_end then stops
+// every pass's own-particle loop before them: they are neighbours, never integrated or
+// counted, and their segment forces are not added twice.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "ghostfsi/parallel/communicator.hpp"
+#include "sph/fluid_state.hpp"
+
+namespace ghostfsi {
+
+class FluidDecomposition {
+ public:
+  FluidDecomposition() = default;  // inactive
+  // Slabs of [x_min, x_max]; `support` is the kernel's support radius (the halo width).
+  FluidDecomposition(const parallel::Communicator& comm, double x_min, double x_max,
+                     bool periodic_x, double support);
+
+  [[nodiscard]] bool active() const { return comm_ != nullptr && comm_->size() > 1; }
+  [[nodiscard]] const std::vector<double>& cuts() const { return cuts_; }  // size + 1 edges
+
+  // Cuts the slabs so each holds the same number of the (full, identical on every rank)
+  // state's particles, then keeps this rank's. Throws CaseError-style std::invalid_argument
+  // when a slab would be narrower than the halo width.
+  void initialise(sph::FluidState& s);
+  // Sends every particle outside this rank's slab to the rank whose slab holds it.
+  void migrate(sph::FluidState& s);
+  // Appends the other ranks' particles within one support radius of this slab; afterwards
+  // s.n_owned counts this rank's particles and the rest are halo.
+  void attach_halo(sph::FluidState& s);
+  // The state was reordered, new[k] = old[order[k]]: follow the halo and the send lists.
+  void after_permute(const std::vector<std::uint32_t>& order);
+  // The halo copies of `field` (a per-particle array of s) get their owners' current values.
+  void refresh_halo(std::vector<double>& field);
+  // Removes the halo particles, keeping the owned ones in their order.
+  void detach_halo(sph::FluidState& s);
+  [[nodiscard]] std::size_t halo_size() const { return halo_pos_.size(); }
+
+ private:
+  [[nodiscard]] int owner(double x) const;
+  void send_record(sph::FluidState& s, std::size_t i, std::vector<double>& buf) const;
+  void append_records(sph::FluidState& s, const std::vector<double>& recv) const;
+
+  const parallel::Communicator* comm_ = nullptr;
+  double x_min_ = 0.0, x_max_ = 0.0, support_ = 0.0;
+  bool periodic_ = false;
+  std::vector<double> cuts_;
+  int fields_ = 0;  // doubles per packed particle (one per array of FluidState)
+  // Halo bookkeeping, valid from attach_halo to detach_halo (positions in the current order).
+  std::vector<std::vector<std::uint32_t>> send_idx_;  // owned particles sent to each rank
+  std::vector<std::uint32_t> halo_pos_;               // where each received copy sits
+  std::vector<std::uint8_t> is_halo_;
+  std::vector<std::uint32_t> inverse_;
+  // Reused buffers: no allocation in a step once they have grown.
+  std::vector<std::vector<double>> send_;
+  std::vector<double> recv_;
+  std::vector<int> recv_counts_;
+  std::vector<std::uint8_t> flag_;
+};
+
+}  // namespace ghostfsi
