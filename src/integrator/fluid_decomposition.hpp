@@ -48,6 +48,13 @@ class FluidDecomposition {
   // Removes the halo particles, keeping the owned ones in their order.
   void detach_halo(sph::FluidState& s);
   [[nodiscard]] std::size_t halo_size() const { return halo_pos_.size(); }
+  // Per particle in the current order, 1 for a halo copy: owned and halo particles interleave
+  // once the state is sorted by cell, so [0, n_owned) is not the owned set inside a step.
+  [[nodiscard]] const std::vector<std::uint8_t>& halo_flags() const { return is_halo_; }
+  // Whether [a, b] lies in one slab (always, when inactive).
+  [[nodiscard]] bool same_slab(double a, double b) const {
+    return !active() || owner(a) == owner(b);
+  }
 
  private:
   [[nodiscard]] int owner(double x) const;

@@ -1,6 +1,7 @@
 #include "integrator/simulation.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -92,6 +93,7 @@ Simulation::Simulation(Case c, const parallel::Communicator& comm)
   }
   open_ = boundary::OpenBoundaries(case_, model_);
   open_.initialise(s_);
+  if (decomp_.active()) check_open_boundaries_on_one_rank();
   setup_walls();
 }
 
@@ -104,12 +106,30 @@ void Simulation::check_supported_across_ranks() const {
                     "rank or without MPI",
                     case_.file, key, comm_->size(), why));
   };
-  if (case_.inlet || case_.outlet)
-    refuse("[inlet] / [outlet]", "open-boundary buffers and their counters are per rank");
   if (case_.structure && case_.boundary.method == BoundaryMethod::mirror)
     refuse("boundary.method = \"mirror\"", "only the ghost method was checked across ranks");
   if (case_.boundary.consistent_pressure)
     refuse("boundary.ghost_pressure = \"consistent\"", "not checked across ranks");
+}
+
+// An opening's buffer, its plane and the particles it spawns stay on one rank, so the new
+// particles' ids come from one counter, kept the same on every rank by a max after each step.
+void Simulation::check_open_boundaries_on_one_rank() {
+  const double R = kernels::CubicSpline::support_over_h * model_.h;
+  auto check = [&](const char* key, double from, double to) {
+    if (decomp_.same_slab(from, to)) return;
+    throw CaseError(fmt::format(
+        "{}: {} from x = {:.6g} to {:.6g} m (buffer, plane and one support beyond it) is cut "
+        "between ranks by the slabs {}; run on fewer ranks (open boundaries must lie in one "
+        "slab)",
+        case_.file, key, from, to, fmt::join(decomp_.cuts(), ", ")));
+  };
+  if (case_.inlet)
+    check("[inlet]", case_.inlet->x - case_.inlet->layers * case_.fluid.dx, case_.inlet->x + R);
+  if (case_.outlet)
+    check("[outlet]", case_.outlet->x - R, case_.outlet->x + case_.outlet->layers * case_.fluid.dx);
+  open_.counters().next_id =
+      static_cast<std::int64_t>(comm_->max(static_cast<double>(open_.counters().next_id)));
 }
 
 // Drops the halo copies and rebins this rank's own particles, which are in cell order already
@@ -237,10 +257,13 @@ void Simulation::evaluate_rates(double dt) {
 // the segments get, sum F_s, cancel; relative to sum m_i |a_i - g|. Before the buffers of open
 // boundaries replace their particles' rates.
 double Simulation::momentum_residual() const {
-  const std::size_t n = s_.n_owned;  // without the halo, whose rates are not computed here
+  const std::size_t n = s_.size();
+  // Without the halo, whose rates are not computed here (sorted among the owned particles).
+  const std::uint8_t* halo = decomp_.active() ? decomp_.halo_flags().data() : nullptr;
   double px = 0.0, py = 0.0, scale = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : px, py, scale) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
+    if (halo != nullptr && halo[i]) continue;
     const double ax = s_.ax[i] - model_.gx, ay = s_.ay[i] - model_.gy;
     px += s_.m[i] * ax;
     py += s_.m[i] * ay;
@@ -396,7 +419,13 @@ void Simulation::step() {
       s_.rho.swap(rhoe_);
     }
     detach_halo();
-    if (open_.active()) open_.update(s_, t_, dt);
+    if (open_.active()) {
+      open_.update(s_, t_, dt);
+      if (comm_->size() > 1) {
+        auto& id = open_.counters().next_id;  // exact as a double below 2^53
+        id = static_cast<std::int64_t>(comm_->max(static_cast<double>(id)));
+      }
+    }
     update_pressure_and_limits();
   }
   dt_next_ = stable_dt();

@@ -78,6 +78,8 @@ class Simulation {
   [[nodiscard]] double momentum_scale() const;  // sum m |v|, to make momentum errors relative
   [[nodiscard]] const parallel::Communicator& communicator() const { return *comm_; }
   [[nodiscard]] const FluidDecomposition& decomposition() const { return decomp_; }
+  // The largest momentum residual (27) of any evaluation so far (scenes with walls).
+  [[nodiscard]] double momentum_residual_max() const { return momentum_residual_max_; }
 
   // The metrics the case's analysis blocks ask for, evaluated on the current state.
   void add_analysis(io::Summary& s) const;
@@ -104,6 +106,7 @@ class Simulation {
   [[nodiscard]] double momentum_residual() const;
   void count_penetrations();
   void check_supported_across_ranks() const;
+  void check_open_boundaries_on_one_rank();
   void detach_halo();
 
   Case case_;

@@ -20,3 +20,4 @@ endfunction()
 
 ghostfsi_add_mpi_test(test_mpi_fem test_mpi_fem.cpp)
 ghostfsi_add_mpi_test(test_mpi_fluid test_mpi_fluid.cpp)
+ghostfsi_add_mpi_test(test_mpi_fsi2 test_mpi_fsi2.cpp)
