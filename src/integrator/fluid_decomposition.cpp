@@ -62,12 +62,36 @@ void FluidDecomposition::initialise(sph::FluidState& s) {
           p, cuts_[r + 1] - cuts_[r], r, cuts_[r], cuts_[r + 1], support_));
     }
   }
+  keep_own(s);
+}
+
+void FluidDecomposition::keep_own(sph::FluidState& s) {
   flag_.assign(s.size(), 0);
   for (std::size_t i = 0; i < s.size(); ++i) flag_[i] = owner(s.x[i]) != comm_->rank();
   s.remove_flagged(flag_);
 }
 
-void FluidDecomposition::send_record(sph::FluidState& s, std::size_t i,
+void FluidDecomposition::restore(sph::FluidState& s, const std::vector<double>& cuts) {
+  if (!active()) return;
+  if (cuts.size() != static_cast<std::size_t>(comm_->size()) + 1)
+    throw std::invalid_argument(fmt::format("the checkpoint was written on {} ranks, not {}",
+                                            cuts.size() - 1, comm_->size()));
+  cuts_ = cuts;
+  keep_own(s);
+}
+
+void FluidDecomposition::gather(const sph::FluidState& s, sph::FluidState& all) const {
+  std::vector<double> local;
+  local.reserve(s.n_owned * static_cast<std::size_t>(fields_));
+  for (std::size_t i = 0; i < s.n_owned; ++i) send_record(s, i, local);
+  comm_->gather(local, recv_, recv_counts_);
+  all = sph::FluidState{};
+  if (!comm_->is_root()) return;
+  append_records(all, recv_);
+  all.n_owned = all.size();
+}
+
+void FluidDecomposition::send_record(const sph::FluidState& s, std::size_t i,
                                      std::vector<double>& buf) const {
   s.for_each_array([&](auto& a) { buf.push_back(pack(a[i])); });
 }

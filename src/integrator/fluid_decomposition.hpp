@@ -36,6 +36,12 @@ class FluidDecomposition {
   // state's particles, then keeps this rank's. Throws CaseError-style std::invalid_argument
   // when a slab would be narrower than the halo width.
   void initialise(sph::FluidState& s);
+  // Keeps this rank's particles of a full state cut by the given slab edges (a restart on the
+  // rank count that wrote the checkpoint: its cuts come with it).
+  void restore(sph::FluidState& s, const std::vector<double>& cuts);
+  // On rank 0: every rank's particles, rank by rank, each in its own order (for output and
+  // checkpoints); elsewhere `all` is left empty. Collective.
+  void gather(const sph::FluidState& s, sph::FluidState& all) const;
   // Sends every particle outside this rank's slab to the rank whose slab holds it.
   void migrate(sph::FluidState& s);
   // Appends the other ranks' particles within one support radius of this slab; afterwards
@@ -58,7 +64,8 @@ class FluidDecomposition {
 
  private:
   [[nodiscard]] int owner(double x) const;
-  void send_record(sph::FluidState& s, std::size_t i, std::vector<double>& buf) const;
+  void keep_own(sph::FluidState& s);
+  void send_record(const sph::FluidState& s, std::size_t i, std::vector<double>& buf) const;
   void append_records(sph::FluidState& s, const std::vector<double>& recv) const;
 
   const parallel::Communicator* comm_ = nullptr;
@@ -73,8 +80,8 @@ class FluidDecomposition {
   std::vector<std::uint32_t> inverse_;
   // Reused buffers: no allocation in a step once they have grown.
   std::vector<std::vector<double>> send_;
-  std::vector<double> recv_;
-  std::vector<int> recv_counts_;
+  mutable std::vector<double> recv_;  // also gather()'s, a const operation on the slabs
+  mutable std::vector<int> recv_counts_;
   std::vector<std::uint8_t> flag_;
 };
 

@@ -97,9 +97,19 @@ void ProbeRecorder::sample(const Simulation& sim) {
       rows_.insert(rows_.end(), u.begin(), u.end());
       continue;
     }
-    const auto v = sph::interpolate_at(c.fluid.kernel, sim.grid(), c.fluid.h(), p.x, p.y,
-                                       s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.p.data(),
-                                       s.m.data(), s.rho.data());
+    std::array<double, 3> v{};
+    if (sim.communicator().size() == 1) {
+      v = sph::interpolate_at(c.fluid.kernel, sim.grid(), c.fluid.h(), p.x, p.y, s.x.data(),
+                              s.y.data(), s.vx.data(), s.vy.data(), s.p.data(), s.m.data(),
+                              s.rho.data());
+    } else {
+      // Each rank's particles' share of the Shepard sums, added over the ranks.
+      auto sums = sph::interpolation_sums_at(c.fluid.kernel, sim.grid(), c.fluid.h(), p.x, p.y,
+                                             s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
+                                             s.p.data(), s.m.data(), s.rho.data());
+      sim.communicator().sum(sums.data(), sums.size());
+      v = sph::shepard_ratio(sums);
+    }
     rows_.insert(rows_.end(), v.begin(), v.end());
   }
   sample_forces(sim);
@@ -130,8 +140,16 @@ void ProbeRecorder::sample_moments(const Simulation& sim) {
   const auto& c = sim.scene_case();
   if (!c.moments || !c.moments->point) return;
   const auto& pt = *c.moments->point;
+  const parallel::CellGrid* grid = nullptr;
+  const sph::FluidState* fluid = nullptr;
+  if (!sim.whole_fluid(grid, fluid)) {
+    // Only rank 0 writes probes.csv; the other ranks keep the rows' shape.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    rows_.insert(rows_.end(), {nan, nan, nan, nan});
+    return;
+  }
   const auto m = boundary::kernel_moments_at(c.fluid.kernel, pt[0], pt[1], c.fluid.h(), c.fluid.dx,
-                                             c.boundary.ghost_area_ratio, sim.grid(), sim.fluid(),
+                                             c.boundary.ghost_area_ratio, *grid, *fluid,
                                              sim.has_walls() ? &sim.walls() : nullptr);
   rows_.insert(rows_.end(), {m.m0, m.m1_z, m.d0_z, m.d1_zz});
 }

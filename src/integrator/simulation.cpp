@@ -136,6 +136,19 @@ void Simulation::check_open_boundaries_on_one_rank() {
 // (so the order is the identity): the grid then fits the state again for probes and output.
 void Simulation::detach_halo() {
   if (!decomp_.active()) return;
+  if (has_walls_ && ghost_ws_.filter_w.size() == s_.size()) {
+    // The walls' share of each particle's M0 stays aligned with the owned particles.
+    const auto& halo = decomp_.halo_flags();
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < halo.size(); ++k) {
+      if (halo[k]) continue;
+      ghost_ws_.filter_w[w] = ghost_ws_.filter_w[k];
+      ghost_ws_.filter_dw[w] = ghost_ws_.filter_dw[k];
+      ++w;
+    }
+    ghost_ws_.filter_w.resize(w);
+    ghost_ws_.filter_dw.resize(w);
+  }
   decomp_.detach_halo(s_);
   (void)grid_.bin(s_.x.data(), s_.y.data(), s_.size());
 }
@@ -285,8 +298,8 @@ double Simulation::momentum_residual() const {
 
 void Simulation::count_penetrations() {
   if (!has_walls_) return;
-  penetrations_ += static_cast<double>(
-      boundary::count_penetrations(grid_, walls_, s_.x.data(), s_.y.data(), s_.size()));
+  penetrations_ += comm_->sum(static_cast<double>(
+      boundary::count_penetrations(grid_, walls_, s_.x.data(), s_.y.data(), s_.size())));
 }
 
 void Simulation::update_pressure_and_limits() {
@@ -533,7 +546,39 @@ void Simulation::visit_checkpoint(Self& self, Arrays&& arrays, Scalars&& scalars
   }
 }
 
-void Simulation::save_checkpoint(const fs::path& file) const {
+void Simulation::save_checkpoint(const fs::path& file) {
+  if (structure_) structure_->gather_element_state();  // the enhanced parameters of all elements
+  if (decomp_.active()) {
+    // One file, as on one rank: every rank's particles (rank by rank, each in its order, which a
+    // restart on as many ranks restores) and the counters' sums, written by rank 0.
+    decomp_.gather(s_, gathered_);
+    auto& oc = open_.counters();
+    const auto mine = oc;
+    double c[5] = {oc.mass_in, oc.mass_out, oc.mass_lost, oc.flux_in_integral,
+                   oc.flux_out_integral};
+    comm_->sum(c, 5);
+    if (!comm_->is_root()) return;
+    oc.mass_in = c[0];
+    oc.mass_out = c[1];
+    oc.mass_lost = c[2];
+    oc.flux_in_integral = c[3];
+    oc.flux_out_integral = c[4];
+    std::swap(s_, gathered_);
+    struct Restore {
+      Simulation& sim;
+      const boundary::OpenBoundaryCounters& oc;
+      ~Restore() {
+        std::swap(sim.s_, sim.gathered_);
+        sim.open_.counters() = oc;
+      }
+    } restore{*this, mine};
+    write_checkpoint_file(file);
+    return;
+  }
+  write_checkpoint_file(file);
+}
+
+void Simulation::write_checkpoint_file(const fs::path& file) const {
   io::commit_atomically(file, [&](const fs::path& tmp) {
     io::H5File f(tmp.string(), io::H5File::Mode::create);
     visit_checkpoint(
@@ -549,6 +594,10 @@ void Simulation::save_checkpoint(const fs::path& file) const {
       f.write_attribute("open_boundary_next_id", oc.next_id);
     }
     f.write_attribute("step", step_);
+    if (decomp_.active()) {
+      f.write("mpi_cuts", decomp_.cuts());
+      f.write_attribute("ranks", static_cast<std::int64_t>(comm_->size()));
+    }
     f.write_attribute("case_name", case_.name);
     f.write_attribute("case_text", case_.canonical_text);
     f.write_attribute("version", std::string(GHOSTFSI_VERSION));
@@ -598,6 +647,36 @@ void Simulation::load_checkpoint(const fs::path& file) {
     oc.next_id = f.read_attribute_int("open_boundary_next_id");
   }
   step_ = f.read_attribute_int("step");
+  if (decomp_.active()) {
+    if (!f.has("mpi_cuts")) {
+      throw CaseError(
+          fmt::format("--restart: {} was written by a run on one rank; restart it on "
+                      "one rank (checkpoints restart on the rank count that wrote them)",
+                      file.string()));
+    }
+    try {
+      decomp_.restore(s_, f.read_doubles("mpi_cuts"));
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(
+          fmt::format("--restart: {}: {}; restart on that many ranks", file.string(), e.what()));
+    }
+    // Every rank read the file itself: the same one (not one another run replaced meanwhile)?
+    const double st = static_cast<double>(step_);
+    if (comm_->max(st) != comm_->min(st)) {
+      throw CaseError(
+          fmt::format("--restart: the ranks read different checkpoints from {}; is "
+                      "another run writing into that folder?",
+                      file.string()));
+    }
+    if (!comm_->is_root()) {
+      // The file holds the sums of what crossed the openings; rank 0 carries them on.
+      auto& oc = open_.counters();
+      oc.mass_in = oc.mass_out = oc.mass_lost = oc.flux_in_integral = oc.flux_out_integral = 0.0;
+    }
+  } else if (f.has("mpi_cuts")) {
+    throw CaseError(fmt::format("--restart: {} was written on {} MPI ranks; restart it on as many",
+                                file.string(), f.read_attribute_int("ranks")));
+  }
   if (structure_) {
     try {
       structure_->set_state(f.read_doubles("structure_state"));
@@ -627,15 +706,76 @@ double Simulation::zeroth_moment(std::uint32_t i) const {
   return m0;
 }
 
+// M0 (17) of the still-water analysis on several ranks: the particles it is asked for go to
+// every rank, each adds its own particles' share of the fluid sum, and the owner adds the
+// particle's own term and its ghosts' (kept per particle from the last wall pass).
+double Simulation::m0_max_error_across_ranks() const {
+  const auto& a = *case_.still_water;
+  const double H = a.free_surface_y;
+  std::vector<double> mine;  // x, y, own term + ghosts
+  for (std::uint32_t i = 0; i < s_.n_owned; ++i) {
+    if (std::abs(s_.x[i] - a.x_line) > case_.fluid.dx || s_.y[i] > H - 2.0 * model_.h) continue;
+    const double self = sph::with_kernel(case_.fluid.kernel, model_.h, [&](const auto& k) {
+      return k.w(0.0) * s_.m[i] / s_.rho[i];
+    });
+    const double ghosts = has_walls_ && !ghost_ws_.filter_w.empty() ? ghost_ws_.filter_w[i] : 0.0;
+    mine.insert(mine.end(), {s_.x[i], s_.y[i], self + ghosts});
+  }
+  std::vector<double> all;
+  std::vector<int> counts;
+  comm_->gather(mine, all, counts);
+  double n = static_cast<double>(all.size());
+  comm_->broadcast(&n, 1);
+  all.resize(static_cast<std::size_t>(n));
+  comm_->broadcast(all.data(), all.size());
+  const std::size_t m = all.size() / 3;
+  std::vector<double> sum(m, 0.0);
+  sph::with_kernel(case_.fluid.kernel, model_.h, [&](const auto& k) {
+    const double rc2 = k.support_radius() * k.support_radius();
+    for (std::size_t t = 0; t < m; ++t) {
+      parallel::CellRange ranges[9];
+      const int nr = parallel::ranges_of_point(grid_, all[3 * t], all[3 * t + 1], ranges);
+      // r2 > 0 leaves out the particle itself, whose term the owner added.
+      parallel::for_each_neighbour(ranges, nr, s_.x.data(), s_.y.data(), all[3 * t], all[3 * t + 1],
+                                   rc2, [&](std::uint32_t j, double, double, double r2) {
+                                     sum[t] += k.w(std::sqrt(r2)) * s_.m[j] / s_.rho[j];
+                                   });
+    }
+    return 0;
+  });
+  comm_->sum(sum.data(), m);
+  double err = 0.0;
+  for (std::size_t t = 0; t < m; ++t) err = std::max(err, std::abs(sum[t] + all[3 * t + 2] - 1.0));
+  return err;
+}
+
+bool Simulation::whole_fluid(const parallel::CellGrid*& grid, const sph::FluidState*& state) const {
+  grid = &grid_;
+  state = &s_;
+  if (!decomp_.active()) return true;
+  decomp_.gather(s_, whole_);
+  if (!comm_->is_root()) return false;
+  // The same cells as grid_, so the walls binned into grid_ are found there too.
+  if (whole_grid_.nx() == 0) whole_grid_ = parallel::CellGrid(grid_spec_for(case_));
+  (void)whole_grid_.bin(whole_.x.data(), whole_.y.data(), whole_.size());
+  whole_.permute(whole_grid_.order(), whole_scratch_);
+  grid = &whole_grid_;
+  state = &whole_;
+  return true;
+}
+
 void Simulation::write_moments_line(const fs::path& file) const {
   if (!case_.moments || case_.moments->points == 0) return;
+  const parallel::CellGrid* grid = nullptr;
+  const sph::FluidState* fluid = nullptr;
+  if (!whole_fluid(grid, fluid)) return;
   const auto& a = *case_.moments;
   std::string text = "x,y,M0,M1_z,M0p_z,M1p_zz,M0_ghosts\n";
   for (int k = 0; k < a.points; ++k) {
     const double y = a.y_from + (a.y_to - a.y_from) * k / (a.points - 1);
     const auto m = boundary::kernel_moments_at(case_.fluid.kernel, a.line_x, y, model_.h,
                                                case_.fluid.dx, case_.boundary.ghost_area_ratio,
-                                               grid_, s_, has_walls_ ? &walls_ : nullptr);
+                                               *grid, *fluid, has_walls_ ? &walls_ : nullptr);
     text += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", a.line_x, y, m.m0,
                         m.m1_z, m.d0_z, m.d1_zz, m.ghost_m0);
   }
@@ -663,6 +803,13 @@ double Simulation::poiseuille_error() const {
                          : analysis::poiseuille_velocity(y, t_, a.width, model_.nu, F);
     e2 += (along - u) * (along - u) + across * across;
     r2 += u * u;
+  }
+  if (comm_->size() > 1) {
+    double sums[3] = {e2, r2, static_cast<double>(counted)};
+    comm_->sum(sums, 3);
+    e2 = sums[0];
+    r2 = sums[1];
+    counted = static_cast<std::size_t>(sums[2]);
   }
   if (counted == 0) {
     throw SimulationError(fmt::format(
@@ -694,6 +841,18 @@ void Simulation::add_analysis(io::Summary& s) const {
     std::int64_t buffer = 0;
     for (const auto z : s_.zone) buffer += z != sph::Zone::fluid;
     s.set("buffer_particles", buffer);
+    if (comm_->size() > 1) {
+      // Each rank counted what crossed on its slab; the time span is the same everywhere.
+      double c[6] = {oc.flux_in_integral, oc.flux_out_integral, oc.mass_in,
+                     oc.mass_out,         oc.mass_lost,         static_cast<double>(buffer)};
+      comm_->sum(c, 6);
+      s.set("inflow_rate", span > 0.0 ? c[0] / span : nan);
+      s.set("outflow_rate", span > 0.0 ? c[1] / span : nan);
+      s.set("inflow_crossings_rate", span > 0.0 ? c[2] / span : nan);
+      s.set("outflow_crossings_rate", span > 0.0 ? c[3] / span : nan);
+      s.set("backflow_mass", c[4]);
+      s.set("buffer_particles", static_cast<std::int64_t>(c[5]));
+    }
   }
   if (case_.poiseuille) {
     s.set("velocity_l2_error_transient", poiseuille_transient_error_);
@@ -712,13 +871,24 @@ void Simulation::add_analysis(io::Summary& s) const {
       e2 += (s_.p[i] - model_.p0 - p_ref) * (s_.p[i] - model_.p0 - p_ref);
       r2 += p_ref * p_ref;
       // M0 from the bottom (first layer included) up to 2h below the free surface, where
-      // the surface and not a wall truncates the support.
-      if (s_.y[i] <= H - 2.0 * model_.h)
+      // the surface and not a wall truncates the support. (On several ranks a particle's
+      // neighbours may lie on another rank: m0_max_error_across_ranks.)
+      if (comm_->size() == 1 && s_.y[i] <= H - 2.0 * model_.h)
         m0_err = std::max(m0_err, std::abs(zeroth_moment(i) - 1.0));
+    }
+    double n = static_cast<double>(s_.n_owned);
+    if (comm_->size() > 1) {
+      double sums[4] = {e2, r2, v2, n};
+      comm_->sum(sums, 4);
+      e2 = sums[0];
+      r2 = sums[1];
+      v2 = sums[2];
+      n = sums[3];
+      m0_err = m0_max_error_across_ranks();
     }
     s.set("pressure_l2_error", std::sqrt(e2 / r2));
     s.set("m0_max_error", m0_err);
-    s.set("velocity_l2", std::sqrt(v2 / static_cast<double>(s_.n_owned)));  // (31)
+    s.set("velocity_l2", std::sqrt(v2 / n));  // (31)
   }
   if (case_.taylor_green) {
     const auto& a = *case_.taylor_green;
@@ -731,6 +901,12 @@ void Simulation::add_analysis(io::Summary& s) const {
       err2 += (s_.vx[i] - u) * (s_.vx[i] - u) + (s_.vy[i] - v) * (s_.vy[i] - v);
       ref2 += u * u + v * v;
     }
+    if (comm_->size() > 1) {
+      double sums[2] = {err2, ref2};
+      comm_->sum(sums, 2);
+      err2 = sums[0];
+      ref2 = sums[1];
+    }
     // Exact energy: the particles' own initial energy times the analytic decay exp(-4 k^2 nu t).
     const double ke_exact = kinetic_energy_0_ * tg.decay(t_) * tg.decay(t_);
     const double ke = kinetic_energy();
@@ -742,13 +918,6 @@ void Simulation::add_analysis(io::Summary& s) const {
 }
 
 io::Summary Simulation::run(const RunOptions& opt) {
-  if (comm_->size() > 1) {
-    throw CaseError(fmt::format(
-        "{}: ghostfsi run on {} MPI ranks: the gathered output (fields, probes, summary, "
-        "checkpoint from all ranks) is not written yet (issue 7, step 5); the decomposed time "
-        "loop is exercised by tests/mpi",
-        case_.file, comm_->size()));
-  }
   const auto wall0 = std::chrono::steady_clock::now();
   const fs::path out = opt.out_dir;
   fs::create_directories(out);
@@ -761,12 +930,12 @@ io::Summary Simulation::run(const RunOptions& opt) {
     summary.set("t_end", case_.time.t_end);
     summary.set("wall_seconds",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
-    summary.set("n_fluid", static_cast<std::int64_t>(s_.n_owned));
+    summary.set("n_fluid", static_cast<std::int64_t>(comm_->sum(static_cast<double>(s_.n_owned))));
     summary.set("n_nodes", static_cast<std::int64_t>(structure_ ? structure_->num_nodes() : 0));
     summary.set("n_segments",
                 static_cast<std::int64_t>(structure_ ? structure_->segments().size() : 0));
     summary.set("threads", static_cast<std::int64_t>(omp_get_max_threads()));
-    summary.set("ranks", std::int64_t{1});
+    summary.set("ranks", static_cast<std::int64_t>(comm_->size()));
     if (case_.has_fluid) {
       summary.set("h", model_.h);
       summary.set("c0", model_.c);
@@ -774,30 +943,49 @@ io::Summary Simulation::run(const RunOptions& opt) {
     summary.set("dt_last", dt_last_);
   };
 
+  // On several ranks every rank runs this loop (the samples and reductions are collective) and
+  // rank 0 alone writes: fields and checkpoints from the gathered particles, probes.csv and
+  // summary.json from reduced values.
+  const bool root = comm_->is_root();
   io::FieldWriter fields(out);
+  double last_fields_t = -1.0;
   const std::vector<double>* walls_fx = has_walls_ ? &ghost_ws_.seg_fx : nullptr;
   const std::vector<double>* walls_fy = has_walls_ ? &ghost_ws_.seg_fy : nullptr;
   ProbeRecorder probes(case_, out);
   const auto& o = case_.output;
+  auto write_fields = [&] {
+    if (structure_) structure_->gather_element_state();  // the stresses need every element
+    last_fields_t = t_;
+    if (!decomp_.active()) {
+      fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
+      return;
+    }
+    decomp_.gather(s_, gathered_);
+    if (root) fields.write(gathered_, structure(), t_, step_, walls_fx, walls_fy);
+  };
+  auto write_probes = [&] {
+    if (root) probes.write();
+  };
   try {
     if (opt.restart_dir) {
       load_checkpoint(*opt.restart_dir / "checkpoint.h5");
       fields.resume(frame_times_, frame_steps_, frame_counts_);
       probes.resume(probe_rows_);
+      last_fields_t = frame_times_.empty() ? -1.0 : frame_times_.back();
       // Rebin so probes and analysis see the restored order (binning is stable: no reorder).
       if (case_.has_fluid && !grid_.bin(s_.x.data(), s_.y.data(), s_.size())) {
         throw SimulationError("checkpoint holds a particle outside the domain");
       }
     } else {
       initialise();
-      fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
+      write_fields();
       probes.sample(*this);
       count_penetrations();
       next_fields_t_ = o.fields_every;
       next_probes_t_ = o.probes_every;
       next_checkpoint_t_ = o.checkpoint_every;
     }
-    fields.remove_frames_after_last();  // of an earlier run into the same folder
+    if (root) fields.remove_frames_after_last();  // of an earlier run into the same folder
     const bool tty = opt.progress && isatty(STDERR_FILENO);
     auto last_report = std::chrono::steady_clock::now();
     const auto loop0 = last_report;
@@ -812,7 +1000,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
       }
       bool wrote_fields = false;
       if (due(o.fields_every, next_fields_t_)) {
-        fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
+        write_fields();
         while (next_fields_t_ <= t_ * (1.0 + 1e-12)) next_fields_t_ += o.fields_every;
         wrote_fields = true;
       }
@@ -829,10 +1017,10 @@ io::Summary Simulation::run(const RunOptions& opt) {
         frame_steps_ = fields.steps();
         frame_counts_ = fields.counts();
         probe_rows_ = probes.rows();
-        probes.write();
+        write_probes();
         save_checkpoint(out / "checkpoint.h5");
       }
-      if (opt.progress) {
+      if (opt.progress && root) {
         const auto now = std::chrono::steady_clock::now();
         const double since = std::chrono::duration<double>(now - last_report).count();
         if ((tty && since > 0.25) || since > 5.0 || finished()) {
@@ -849,13 +1037,12 @@ io::Summary Simulation::run(const RunOptions& opt) {
       }
     }
     if (tty) std::fprintf(stderr, "\n");
-    if (fields.times().empty() || fields.times().back() < t_)
-      fields.write(s_, structure(), t_, step_, walls_fx, walls_fy);
+    if (last_fields_t < t_) write_fields();
     if (probes.rows().empty() || probes.last_time() < t_) {
       probes.sample(*this);
       count_penetrations();
     }
-    probes.write();
+    write_probes();
     frame_times_ = fields.times();
     frame_steps_ = fields.steps();
     frame_counts_ = fields.counts();
@@ -866,9 +1053,21 @@ io::Summary Simulation::run(const RunOptions& opt) {
     add_analysis(summary);
     probes.add_analysis(summary);
     write_moments_line(out / "moments_line.csv");
-    summary.write(out / "summary.json");
+    if (root) summary.write(out / "summary.json");
     return summary;
   } catch (const std::exception& e) {
+    if (comm_->size() > 1) {
+      // Perhaps on this rank alone: no collective call may follow. Rank 0 writes
+      // summary.json, any other rank that fails summary_rank<r>.json (the program then stops
+      // all ranks, src/app/main.cpp).
+      summary.set("status", fmt::format("rank {}: {}", comm_->rank(), e.what()));
+      summary.set("steps", step_);
+      summary.set("t", t_);
+      summary.set("ranks", static_cast<std::int64_t>(comm_->size()));
+      summary.write(out / (comm_->is_root() ? std::string("summary.json")
+                                            : fmt::format("summary_rank{}.json", comm_->rank())));
+      throw;
+    }
     summary.set("status", std::string(e.what()));
     fill_common();
     probes.write();

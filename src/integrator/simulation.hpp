@@ -78,6 +78,10 @@ class Simulation {
   [[nodiscard]] double momentum_scale() const;  // sum m |v|, to make momentum errors relative
   [[nodiscard]] const parallel::Communicator& communicator() const { return *comm_; }
   [[nodiscard]] const FluidDecomposition& decomposition() const { return decomp_; }
+  // For what needs a point's whole neighbourhood with its ghosts (the kernel moments): on one
+  // rank the state and its grid; on several, every rank's particles gathered on rank 0 and
+  // sorted into a grid of their own (collective; false on the other ranks).
+  bool whole_fluid(const parallel::CellGrid*& grid, const sph::FluidState*& state) const;
   // The largest momentum residual (27) of any evaluation so far (scenes with walls).
   [[nodiscard]] double momentum_residual_max() const { return momentum_residual_max_; }
 
@@ -92,7 +96,8 @@ class Simulation {
   [[nodiscard]] double zeroth_moment(std::uint32_t i) const;
 
   // Checkpoint of everything the next step depends on, and its inverse.
-  void save_checkpoint(const std::filesystem::path& file) const;
+  // On several ranks both are collective; rank 0 writes one file from the gathered particles.
+  void save_checkpoint(const std::filesystem::path& file);
   void load_checkpoint(const std::filesystem::path& file);
 
  private:
@@ -107,7 +112,9 @@ class Simulation {
   void count_penetrations();
   void check_supported_across_ranks() const;
   void check_open_boundaries_on_one_rank();
+  void write_checkpoint_file(const std::filesystem::path& file) const;
   void detach_halo();
+  [[nodiscard]] double m0_max_error_across_ranks() const;
 
   Case case_;
   const parallel::Communicator* comm_;
@@ -130,6 +137,9 @@ class Simulation {
   // Per-step scratch in sorted order: evaluation velocity and density, 1/rho, m/rho, p/rho^2.
   std::vector<double> vxe_, vye_, rhoe_, inv_rho_, vol_, p_over_rho2_;
   sph::FluidState reorder_scratch_;
+  sph::FluidState gathered_;  // rank 0's copy of every rank's particles, for output
+  mutable sph::FluidState whole_, whole_scratch_;  // whole_fluid()
+  mutable parallel::CellGrid whole_grid_;
 
   double t_ = 0.0;
   double dt_next_ = 0.0;

@@ -46,10 +46,10 @@ void correct_density_with(const Kernel& k, const parallel::CellGrid& grid, doubl
 }
 
 template <class Kernel>
-std::array<double, 3> interpolate_with(const Kernel& k, const parallel::CellGrid& grid, double px,
-                                       double py, const double* x, const double* y,
-                                       const double* vx, const double* vy, const double* p,
-                                       const double* m, const double* rho) {
+std::array<double, 4> interpolation_sums_with(const Kernel& k, const parallel::CellGrid& grid,
+                                              double px, double py, const double* x,
+                                              const double* y, const double* vx, const double* vy,
+                                              const double* p, const double* m, const double* rho) {
   parallel::CellRange ranges[9];
   const int nr = parallel::ranges_of_point(grid, px, py, ranges);
   const double rc2 = k.support_radius() * k.support_radius();
@@ -70,11 +70,15 @@ std::array<double, 3> interpolate_with(const Kernel& k, const parallel::CellGrid
       if (x[j] + ranges[q].shift_x == px && y[j] + ranges[q].shift_y == py) add(j, 0.0);
     }
   }
-  if (!(sw > 0.0)) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    return {nan, nan, nan};
-  }
-  return {su / sw, sv / sw, sp / sw};
+  return {sw, su, sv, sp};
+}
+
+template <class Kernel>
+std::array<double, 3> interpolate_with(const Kernel& k, const parallel::CellGrid& grid, double px,
+                                       double py, const double* x, const double* y,
+                                       const double* vx, const double* vy, const double* p,
+                                       const double* m, const double* rho) {
+  return shepard_ratio(interpolation_sums_with(k, grid, px, py, x, y, vx, vy, p, m, rho));
 }
 
 }  // namespace
@@ -93,6 +97,15 @@ void correct_density(KernelKind kind, const parallel::CellGrid& grid, double h, 
   } else {
     with(sph::NoSight{});
   }
+}
+
+std::array<double, 4> interpolation_sums_at(KernelKind kind, const parallel::CellGrid& grid,
+                                            double h, double px, double py, const double* x,
+                                            const double* y, const double* vx, const double* vy,
+                                            const double* p, const double* m, const double* rho) {
+  return with_kernel(kind, h, [&](const auto& k) {
+    return interpolation_sums_with(k, grid, px, py, x, y, vx, vy, p, m, rho);
+  });
 }
 
 std::array<double, 3> interpolate_at(KernelKind kind, const parallel::CellGrid& grid, double h,

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "case/case.hpp"
 #include "ghostfsi/parallel/cell_grid.hpp"
@@ -28,5 +29,19 @@ std::array<double, 3> interpolate_at(KernelKind kind, const parallel::CellGrid& 
                                      double px, double py, const double* x, const double* y,
                                      const double* vx, const double* vy, const double* p,
                                      const double* m, const double* rho);
+
+// The sums behind interpolate_at, {sum W V, sum vx W V, sum vy W V, sum p W V}: partial sums
+// over each rank's particles add up to the whole (MPI runs), and shepard_ratio divides them.
+std::array<double, 4> interpolation_sums_at(KernelKind kind, const parallel::CellGrid& grid,
+                                            double h, double px, double py, const double* x,
+                                            const double* y, const double* vx, const double* vy,
+                                            const double* p, const double* m, const double* rho);
+inline std::array<double, 3> shepard_ratio(const std::array<double, 4>& s) {
+  if (!(s[0] > 0.0)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
+  return {s[1] / s[0], s[2] / s[0], s[3] / s[0]};
+}
 
 }  // namespace ghostfsi::sph

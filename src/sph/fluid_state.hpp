@@ -47,6 +47,12 @@ struct FluidState {
     f(id);
     f(zone);
   }
+  template <class F>
+  void for_each_array(F&& f) const {
+    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &ax, &ay, &drho, &shift_x, &shift_y}) f(*a);
+    f(id);
+    f(zone);
+  }
 };
 
 }  // namespace ghostfsi::sph
