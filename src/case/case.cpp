@@ -131,6 +131,16 @@ OutputSpec parse_output(const Table& root, const std::string& name) {
   return o;
 }
 
+ParallelSpec parse_parallel(const Table& root) {
+  ParallelSpec p;
+  const auto t = root.table("parallel");
+  if (!t) return p;
+  p.rebalance_imbalance = t->non_negative_or(
+      "rebalance_imbalance", p.rebalance_imbalance,
+      "largest rank's particles over the mean, minus 1, that re-cuts the slabs (0: never)");
+  return p;
+}
+
 // The shape as written and the rotation/translation that places it.
 struct PlacedShape {
   geometry::Shape base;
@@ -336,6 +346,7 @@ Case load_case(const CaseDocument& doc) {
   (void)meta.string_or("description", "", "free text");
   c.time = parse_time(root);
   c.output = parse_output(root, c.name);
+  c.parallel = parse_parallel(root);
   c.has_fluid = root.has("fluid");
   if (const auto st = root.table("structure")) c.structure = fem::parse_structure(*st);
   if (!c.has_fluid && !c.structure) {

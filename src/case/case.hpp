@@ -55,6 +55,13 @@ struct OutputSpec {
   double checkpoint_every = 0.0;  // s; 0 = only at the end
 };
 
+// The MPI domain decomposition (read in every build; used only on several ranks).
+struct ParallelSpec {
+  // Re-cut the fluid's slabs by particle count when the fullest rank holds more than
+  // (1 + rebalance_imbalance) times the mean; 0 never re-cuts.
+  double rebalance_imbalance = 0.1;
+};
+
 enum class InitialField { rest, uniform, taylor_green, hydrostatic };
 
 struct FluidRegionSpec {
@@ -196,6 +203,7 @@ struct Case {
   BoundarySpec boundary;
   TimeSpec time;
   OutputSpec output;
+  ParallelSpec parallel;
   std::vector<FluidRegionSpec> regions;
   std::vector<ProbeSpec> probes;
   std::vector<ForceSpec> forces;

@@ -40,22 +40,37 @@ int FluidDecomposition::owner(double x) const {
   return static_cast<int>(it - (cuts_.begin() + 1));
 }
 
+bool FluidDecomposition::cuts_by_count(const std::vector<double>& xs,
+                                       std::vector<double>& cuts) const {
+  const int p = comm_->size();
+  cuts.assign(p + 1, x_min_);
+  cuts[p] = x_max_;
+  for (int r = 1; r < p; ++r) {
+    // Between the k-th and (k+1)-th smallest x: equal counts, a cut between lattice columns.
+    const std::size_t k = xs.size() * static_cast<std::size_t>(r) / static_cast<std::size_t>(p);
+    cuts[r] =
+        k == 0 || k >= xs.size() ? x_min_ + (x_max_ - x_min_) * r / p : 0.5 * (xs[k - 1] + xs[k]);
+  }
+  for (int r = 0; r < p; ++r) {
+    if (cuts[r + 1] - cuts[r] < support_) return false;
+  }
+  for (const auto& iv : together_) {
+    for (int r = 1; r < p; ++r) {
+      if (cuts[r] > iv[0] && cuts[r] <= iv[1]) return false;
+    }
+  }
+  return true;
+}
+
 void FluidDecomposition::initialise(sph::FluidState& s) {
   if (!active()) return;
   const int p = comm_->size();
   std::vector<double> xs(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(s.n_owned));
   std::sort(xs.begin(), xs.end());
-  cuts_.assign(p + 1, x_min_);
-  cuts_[p] = x_max_;
-  for (int r = 1; r < p; ++r) {
-    // Between the k-th and (k+1)-th smallest x: equal counts, a cut between lattice columns.
-    const std::size_t k = xs.size() * static_cast<std::size_t>(r) / static_cast<std::size_t>(p);
-    cuts_[r] =
-        k == 0 || k >= xs.size() ? x_min_ + (x_max_ - x_min_) * r / p : 0.5 * (xs[k - 1] + xs[k]);
-  }
-  for (int r = 0; r < p; ++r) {
+  if (!cuts_by_count(xs, cuts_)) {
     // A halo from the adjacent slabs only: every slab at least one support radius wide.
-    if (cuts_[r + 1] - cuts_[r] < support_) {
+    for (int r = 0; r < p; ++r) {
+      if (cuts_[r + 1] - cuts_[r] >= support_) continue;
       throw std::invalid_argument(fmt::format(
           "{} ranks cut the fluid into slabs along x as narrow as {:.4g} m (rank {}: {:.6g} to "
           "{:.6g} m), less than the kernel support 2h = {:.4g} m; run on fewer ranks",
@@ -69,6 +84,35 @@ void FluidDecomposition::keep_own(sph::FluidState& s) {
   flag_.assign(s.size(), 0);
   for (std::size_t i = 0; i < s.size(); ++i) flag_[i] = owner(s.x[i]) != comm_->rank();
   s.remove_flagged(flag_);
+}
+
+bool FluidDecomposition::rebalance(const sph::FluidState& s, double imbalance) {
+  if (!active() || imbalance <= 0.0) return false;
+  const int p = comm_->size();
+  // Every rank's count in one exact sum (each rank fills its own entry).
+  std::vector<double> counts(p, 0.0);
+  counts[comm_->rank()] = static_cast<double>(s.n_owned);
+  comm_->sum(counts.data(), counts.size());
+  double total = 0.0, largest = 0.0;
+  for (double c : counts) {
+    total += c;
+    largest = std::max(largest, c);
+  }
+  if (largest <= (1.0 + imbalance) * total / p) return false;
+  std::vector<double> local(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(s.n_owned));
+  std::vector<double> xs, cuts(p + 1, 0.0);
+  comm_->gather(local, xs, recv_counts_);
+  double ok = 0.0;
+  if (comm_->is_root()) {
+    std::sort(xs.begin(), xs.end());
+    ok = cuts_by_count(xs, cuts) ? 1.0 : 0.0;
+  }
+  comm_->broadcast(&ok, 1);
+  if (ok == 0.0) return false;  // the old cuts stay: no valid cut by count now
+  comm_->broadcast(cuts.data(), cuts.size());
+  cuts_ = cuts;
+  ++rebalances_;
+  return true;
 }
 
 void FluidDecomposition::restore(sph::FluidState& s, const std::vector<double>& cuts) {

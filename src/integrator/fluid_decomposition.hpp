@@ -14,6 +14,7 @@
 // counted, and their segment forces are not added twice.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,14 @@ class FluidDecomposition {
   // On rank 0: every rank's particles, rank by rank, each in its own order (for output and
   // checkpoints); elsewhere `all` is left empty. Collective.
   void gather(const sph::FluidState& s, sph::FluidState& all) const;
+  // [a, b] must stay in one slab whatever rebalance() does (an open boundary's buffer).
+  void keep_in_one_slab(double a, double b) { together_.push_back({a, b}); }
+  // When the fullest rank holds more than (1 + imbalance) times the mean number of particles,
+  // new cuts by particle count (as initialise) for the next migrate(), which then moves
+  // particles to their new ranks; kept only if no slab gets narrower than the halo width and
+  // no keep_in_one_slab interval is cut. Collective; returns whether the cuts changed.
+  bool rebalance(const sph::FluidState& s, double imbalance);
+  [[nodiscard]] long rebalances() const { return rebalances_; }
   // Sends every particle outside this rank's slab to the rank whose slab holds it.
   void migrate(sph::FluidState& s);
   // Appends the other ranks' particles within one support radius of this slab; afterwards
@@ -64,6 +73,9 @@ class FluidDecomposition {
 
  private:
   [[nodiscard]] int owner(double x) const;
+  // Cuts of sorted x into equal counts; false if a slab would be narrower than the support or
+  // an interval of together_ would be cut.
+  bool cuts_by_count(const std::vector<double>& xs, std::vector<double>& cuts) const;
   void keep_own(sph::FluidState& s);
   void send_record(const sph::FluidState& s, std::size_t i, std::vector<double>& buf) const;
   void append_records(sph::FluidState& s, const std::vector<double>& recv) const;
@@ -72,7 +84,9 @@ class FluidDecomposition {
   double x_min_ = 0.0, x_max_ = 0.0, support_ = 0.0;
   bool periodic_ = false;
   std::vector<double> cuts_;
-  int fields_ = 0;  // doubles per packed particle (one per array of FluidState)
+  int fields_ = 0;
+  std::vector<std::array<double, 2>> together_;
+  long rebalances_ = 0;  // doubles per packed particle (one per array of FluidState)
   // Halo bookkeeping, valid from attach_halo to detach_halo (positions in the current order).
   std::vector<std::vector<std::uint32_t>> send_idx_;  // owned particles sent to each rank
   std::vector<std::uint32_t> halo_pos_;               // where each received copy sits

@@ -124,10 +124,16 @@ void Simulation::check_open_boundaries_on_one_rank() {
         "slab)",
         case_.file, key, from, to, fmt::join(decomp_.cuts(), ", ")));
   };
-  if (case_.inlet)
-    check("[inlet]", case_.inlet->x - case_.inlet->layers * case_.fluid.dx, case_.inlet->x + R);
-  if (case_.outlet)
-    check("[outlet]", case_.outlet->x - R, case_.outlet->x + case_.outlet->layers * case_.fluid.dx);
+  if (case_.inlet) {
+    const double a = case_.inlet->x - case_.inlet->layers * case_.fluid.dx;
+    check("[inlet]", a, case_.inlet->x + R);
+    decomp_.keep_in_one_slab(a, case_.inlet->x + R);  // also when the slabs are re-cut
+  }
+  if (case_.outlet) {
+    const double b = case_.outlet->x + case_.outlet->layers * case_.fluid.dx;
+    check("[outlet]", case_.outlet->x - R, b);
+    decomp_.keep_in_one_slab(case_.outlet->x - R, b);
+  }
   open_.counters().next_id =
       static_cast<std::int64_t>(comm_->max(static_cast<double>(open_.counters().next_id)));
 }
@@ -462,7 +468,9 @@ void Simulation::advance_fluid(double dt) {
     s_.x[i] = x;
     s_.y[i] = y;
   }
-  // On several ranks: particles that drifted out of the slab move, then the halo is added.
+  // On several ranks: new slabs if the counts drifted apart (parallel.rebalance_imbalance),
+  // particles that left their slab move, then the halo is added.
+  (void)decomp_.rebalance(s_, case_.parallel.rebalance_imbalance);
   decomp_.migrate(s_);
   decomp_.attach_halo(s_);
   evaluate_rates(dt);

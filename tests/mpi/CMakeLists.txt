@@ -39,3 +39,5 @@ foreach(np 2 3)
   set_tests_properties(mpi_run_vs_serial_np${np} PROPERTIES LABELS mpi TIMEOUT 300
                        SKIP_RETURN_CODE 77)
 endforeach()
+
+ghostfsi_add_mpi_test(test_mpi_rebalance test_mpi_rebalance.cpp)
