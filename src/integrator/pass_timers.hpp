@@ -18,11 +18,12 @@ struct PassTimers {
     open_boundaries,   // inlet and outlet buffers
     integration,       // kicks, drift, equation of state, step limits
     output,            // fields, probes, checkpoints
+    exchange,          // MPI: slab re-cuts, migration, halo (zero on one rank)
     kCount
   };
   static constexpr std::array<const char*, kCount> names{
-      "neighbour_search", "fluid_pass",      "wall_pass",   "structure",
-      "density_filter",   "open_boundaries", "integration", "output"};
+      "neighbour_search", "fluid_pass",  "wall_pass", "structure", "density_filter",
+      "open_boundaries",  "integration", "output",    "exchange"};
   std::array<double, kCount> seconds{};
 };
 

@@ -23,6 +23,8 @@
 #include "case/case.hpp"
 #include "fem/structure.hpp"
 #include "ghostfsi/parallel/cell_grid.hpp"
+#include "ghostfsi/parallel/communicator.hpp"
+#include "integrator/fluid_decomposition.hpp"
 #include "integrator/pass_timers.hpp"
 #include "io/summary.hpp"
 #include "sph/fluid_model.hpp"
@@ -39,6 +41,9 @@ struct RunOptions {
 class Simulation {
  public:
   explicit Simulation(Case c);
+  // On the ranks of comm: the fluid in slabs along x, the structure replicated with its
+  // internal forces split by a METIS partition (a single rank: exactly the serial solver).
+  Simulation(Case c, const parallel::Communicator& comm);
 
   void initialise();  // rates at t = 0
   void step();        // one time step; throws SimulationError on NaN or a lost particle
@@ -75,12 +80,21 @@ class Simulation {
   // Handle of the structure point probe of case probe k (-1 for a fluid probe).
   [[nodiscard]] int structure_probe(std::size_t k) const { return structure_probes_[k]; }
 
-  // Wall seconds per pass since construction (pass_timers.hpp).
+  // Wall seconds per pass since construction (pass_timers.hpp), this rank's.
   [[nodiscard]] const PassTimers& pass_timers() const { return timers_; }
 
+  // Sums over every rank's particles (collective calls in a run on several ranks).
   [[nodiscard]] std::array<double, 2> momentum() const;
   [[nodiscard]] double kinetic_energy() const;
   [[nodiscard]] double momentum_scale() const;  // sum m |v|, to make momentum errors relative
+  [[nodiscard]] const parallel::Communicator& communicator() const { return *comm_; }
+  [[nodiscard]] const FluidDecomposition& decomposition() const { return decomp_; }
+  // For what needs a point's whole neighbourhood with its ghosts (the kernel moments): on one
+  // rank the state and its grid; on several, every rank's particles gathered on rank 0 and
+  // sorted into a grid of their own (collective; false on the other ranks).
+  bool whole_fluid(const parallel::CellGrid*& grid, const sph::FluidState*& state) const;
+  // The largest momentum residual (27) of any evaluation so far (scenes with walls).
+  [[nodiscard]] double momentum_residual_max() const { return momentum_residual_max_; }
 
   // The metrics the case's analysis blocks ask for, evaluated on the current state.
   void add_analysis(io::Summary& s) const;
@@ -93,7 +107,8 @@ class Simulation {
   [[nodiscard]] double zeroth_moment(std::uint32_t i) const;
 
   // Checkpoint of everything the next step depends on, and its inverse.
-  void save_checkpoint(const std::filesystem::path& file) const;
+  // On several ranks both are collective; rank 0 writes one file from the gathered particles.
+  void save_checkpoint(const std::filesystem::path& file);
   void load_checkpoint(const std::filesystem::path& file);
 
  private:
@@ -106,8 +121,15 @@ class Simulation {
   [[nodiscard]] double stable_dt() const;
   [[nodiscard]] double momentum_residual() const;
   void count_penetrations();
+  void check_supported_across_ranks() const;
+  void check_open_boundaries_on_one_rank();
+  void write_checkpoint_file(const std::filesystem::path& file) const;
+  void detach_halo();
+  [[nodiscard]] double m0_max_error_across_ranks() const;
 
   Case case_;
+  const parallel::Communicator* comm_;
+  FluidDecomposition decomp_;  // inactive on one rank
   std::optional<fem::Structure> structure_;
   std::vector<int> structure_probes_;
   // Walls: the structure's wetted segments as the fluid sees them.
@@ -126,6 +148,9 @@ class Simulation {
   // Per-step scratch in sorted order: evaluation velocity and density, 1/rho, m/rho, p/rho^2.
   std::vector<double> vxe_, vye_, rhoe_, inv_rho_, vol_, p_over_rho2_;
   sph::FluidState reorder_scratch_;
+  sph::FluidState gathered_;  // rank 0's copy of every rank's particles, for output
+  mutable sph::FluidState whole_, whole_scratch_;  // whole_fluid()
+  mutable parallel::CellGrid whole_grid_;
 
   PassTimers timers_;
   double t_ = 0.0;
