@@ -61,7 +61,13 @@ void Communicator::exchange(const std::vector<std::vector<double>>& send, std::v
     recv_counts.assign(1, static_cast<int>(recv.size()));
     return;
   }
-  std::vector<int> send_counts(p), sdispl(p), rdispl(p);
+  // Reused between calls (once per step or more): no allocation once they have grown.
+  auto& send_counts = send_counts_;
+  auto& sdispl = sdispl_;
+  auto& rdispl = rdispl_;
+  send_counts.assign(p, 0);
+  sdispl.assign(p, 0);
+  rdispl.assign(p, 0);
   recv_counts.assign(p, 0);
   for (int r = 0; r < p; ++r) send_counts[r] = static_cast<int>(send[r].size());
   MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
@@ -72,7 +78,8 @@ void Communicator::exchange(const std::vector<std::vector<double>>& send, std::v
     stotal += send_counts[r];
     rtotal += recv_counts[r];
   }
-  std::vector<double> flat(static_cast<std::size_t>(stotal));
+  auto& flat = flat_;
+  flat.resize(static_cast<std::size_t>(stotal));
   for (int r = 0; r < p; ++r) std::copy(send[r].begin(), send[r].end(), flat.begin() + sdispl[r]);
   recv.resize(static_cast<std::size_t>(rtotal));
   MPI_Alltoallv(flat.data(), send_counts.data(), sdispl.data(), MPI_DOUBLE, recv.data(),

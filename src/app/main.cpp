@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     if (*check) {
       ghostfsi::Simulation sim(c);
       sim.initialise();
-      print_scene(c, sim);
+      if (ghostfsi::parallel::Communicator::world().is_root()) print_scene(c, sim);
       return 0;
     }
     ghostfsi::RunOptions opt;

@@ -90,7 +90,8 @@ bool FluidDecomposition::rebalance(const sph::FluidState& s, double imbalance) {
   if (!active() || imbalance <= 0.0) return false;
   const int p = comm_->size();
   // Every rank's count in one exact sum (each rank fills its own entry).
-  std::vector<double> counts(p, 0.0);
+  auto& counts = counts_;  // reused: this runs every step
+  counts.assign(p, 0.0);
   counts[comm_->rank()] = static_cast<double>(s.n_owned);
   comm_->sum(counts.data(), counts.size());
   double total = 0.0, largest = 0.0;

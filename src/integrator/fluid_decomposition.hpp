@@ -97,6 +97,7 @@ class FluidDecomposition {
   mutable std::vector<double> recv_;  // also gather()'s, a const operation on the slabs
   mutable std::vector<int> recv_counts_;
   std::vector<std::uint8_t> flag_;
+  std::vector<double> counts_;  // rebalance(): particles per rank
 };
 
 }  // namespace ghostfsi

@@ -86,6 +86,8 @@ class Communicator {
   int rank_ = 0, size_ = 1;
 #ifdef GHOSTFSI_HAVE_MPI
   mutable std::vector<double> scratch_;  // gathered values of sum(), reused
+  mutable std::vector<double> flat_;     // exchange(): the send buffers end to end
+  mutable std::vector<int> send_counts_, sdispl_, rdispl_;
 #endif
 };
 
