@@ -135,14 +135,26 @@ def window_mean(t, y, t0, t1):
     return float(np.trapz(yy, tt) / (t1 - t0))
 
 
-def force_statistics(t, cl, cd, t_from, t_to=None):
-    """Means over whole periods of cl after t_from (or up to t_to), the period and Strouhal."""
+def moving_average(t, y, width):
+    """Centred moving average over a time window `width` (samples within width/2 either side),
+    as [[analysis.oscillation]] smooth does; width 0 returns y."""
+    if width <= 0:
+        return y
+    c = np.concatenate([[0.0], np.cumsum(y)])
+    lo = np.searchsorted(t, t - 0.5 * width, side="left")
+    hi = np.searchsorted(t, t + 0.5 * width, side="right")
+    return (c[hi] - c[lo]) / (hi - lo)
+
+
+def force_statistics(t, cl, cd, t_from, t_to=None, smooth=0.0):
+    """Means over whole periods of cl after t_from (or up to t_to), the period and Strouhal;
+    the period from the spectrum of cl averaged over `smooth` seconds (particle noise off)."""
     t_to = t[-1] if t_to is None else t_to
     sel = (t >= t_from) & (t <= t_to)
     if sel.sum() < 8:
         raise SystemExit(f"fewer than 8 force samples in [{t_from}, {t_to}] s")
     ts, ls, ds = t[sel], cl[sel], cd[sel]
-    f = dominant_frequency(ts, ls)
+    f = dominant_frequency(ts, moving_average(ts, ls, smooth))
     periods = 0 if f is None else int(math.floor((ts[-1] - ts[0]) * f + 1e-9))
     t1 = ts[-1]
     t0 = t1 - periods / f if periods >= 1 else ts[0]
@@ -465,7 +477,7 @@ def analyse(args):
         f.write("t,cl,cd\n")
         for row in zip(tt, cl, cd):
             f.write("{:.9g},{:.9g},{:.9g}\n".format(*row))
-    st = force_statistics(tt, cl, cd, args.t_from, args.t_to)
+    st = force_statistics(tt, cl, cd, args.t_from, args.t_to, args.smooth)
     metrics.update(st)
     metrics["strouhal"] = st["frequency_hz"] * args.chord / args.U
 
@@ -743,6 +755,8 @@ def parse(argv):
     ap.add_argument("--le", type=float, nargs=2, default=[4.0, 3.0], help="leading edge x y")
     ap.add_argument("--t-from", type=float, default=0.0, help="start of the averaging, s")
     ap.add_argument("--t-to", type=float, default=None, help="end of the averaging, s")
+    ap.add_argument("--smooth", type=float, default=5.0,
+                    help="moving average of cl (s) before its spectrum: the shedding period")
     ap.add_argument("--cp-window", choices=["forces", "all"], default="forces",
                     help="frames for Cp: the whole periods of the forces, or all after --t-from")
     ap.add_argument("--p-ref", default=None,
