@@ -156,8 +156,8 @@ TEST(CaseValidation, OverridesApplyAndAreNamedInErrors) {
 // NAME[INDEX] reaches entry INDEX of an array of tables, e.g. a body's mesh size.
 TEST(CaseValidation, OverridesReachEntriesOfArraysOfTables) {
   const auto c = ghostfsi::load_case(ghostfsi::CaseDocument::from_text(
-      base, "box.toml", {"fluid.region[0].initial=\"hydrostatic\"",
-                         "fluid.region[0].free_surface_y=0.75"}));
+      base, "box.toml",
+      {"fluid.region[0].initial=\"hydrostatic\"", "fluid.region[0].free_surface_y=0.75"}));
   EXPECT_DOUBLE_EQ(c.regions.at(0).free_surface_y, 0.75);
   const auto e = error_of(base, {"fluid.region[0].x_maxx=0.5"});
   EXPECT_NE(e.find("--set fluid.region[0].x_maxx"), std::string::npos) << e;

@@ -195,8 +195,7 @@ TEST(Outputs, SummaryHasTheTimeOfEachPass) {
   EXPECT_GT(get("seconds_fluid_pass"), 0.0);
   EXPECT_LE(total, get("wall_seconds"));
   const double steps = static_cast<double>(std::get<std::int64_t>(*s.find("steps")));
-  EXPECT_NEAR(get("particle_steps_per_second"),
-              400.0 * steps / (total - get("seconds_output")),
+  EXPECT_NEAR(get("particle_steps_per_second"), 400.0 * steps / (total - get("seconds_output")),
               1e-9 * get("particle_steps_per_second"));
   fs::remove_all(out);
 }
