@@ -13,7 +13,8 @@ try:
 except ImportError:
     sys.exit(77)
 
-IGNORED = {"wall_seconds", "threads", "ranks", "case", "status"}
+# Timings and run facts, not results: wall_seconds, the passes' seconds_* and the rate.
+IGNORED = {"wall_seconds", "threads", "ranks", "case", "status", "particle_steps_per_second"}
 
 
 def rel(a, b):
@@ -33,7 +34,8 @@ def main():
     sa = json.load(open(f"{args.a}/summary.json"))
     sb = json.load(open(f"{args.b}/summary.json"))
     for k, v in sb.items():
-        if k in IGNORED or k in args.skip or not isinstance(v, (int, float)):
+        if (k in IGNORED or k.startswith("seconds_") or k in args.skip
+                or not isinstance(v, (int, float))):
             continue
         if k not in sa:
             print(f"summary: {k} missing in {args.a}")

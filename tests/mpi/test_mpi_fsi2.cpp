@@ -174,9 +174,13 @@ TEST(MpiOpenChannel, InflowAndOutflowAcrossRanksMatchSerial) {
   // examined here; the decomposition does not cause it): the ranks must give the same.
   EXPECT_NEAR(d[6], s[6], 1e-9 * s[6]);
   for (int k : {2, 3, 5}) {
-    // Smooth sums: within twice the serial solver's own order sensitivity (or 1e-12).
-    EXPECT_LE(std::abs(d[k] - s[k]), std::max(2.0 * std::abs(r[k] - s[k]), 1e-12 * std::abs(s[k])))
-        << k;
+    // Sums that carry the run's amplified round-off: the serial solver against itself in
+    // reversed order differs by 3.5e-5 relative (outflow integral: a particle's order decides
+    // the step at which it enters the slab), the decomposition by as much (3.5e-5 out, 7.6e-7
+    // in, at np 3). The bound is 1e-4; the bookkeeping itself is checked exactly above (the
+    // same particles crossed), and a particle left out of a slab for the whole run would move
+    // an integral by about 1.3e-2 (m vx T / w = 0.4 kg/m x 0.5 m/s x 0.3 s / 0.08 m of 58).
+    EXPECT_LE(std::abs(d[k] - s[k]), 1e-4 * std::abs(s[k])) << k;
   }
 }
 
