@@ -58,6 +58,24 @@ TEST(ForceCoefficients, AreTheForceOverHalfRhoUSquaredL) {
   EXPECT_NEAR(fy, -1000.0 * 9.81 * 2.0 * 4.0, 0.05 * 78480.0);
 }
 
+// The analysis of a synthetic cl = 0.8 + 0.1 sin(2 pi f t), sampled every dt to t_end, in
+// column floor.cy of the case's probes.csv rows (the other columns zero).
+io::Summary analyse_synthetic_cl(const Case& c, double f, double dt, double t_end) {
+  ProbeRecorder rec(c, ::testing::TempDir());
+  const std::size_t cols = rec.num_columns(), cy = rec.column("floor.cy", "");
+  std::vector<double> rows;
+  for (int k = 0; k * dt <= t_end * (1.0 + 1e-12); ++k) {
+    std::vector<double> r(cols, 0.0);
+    r[0] = k * dt;
+    r[cy] = 0.8 + 0.1 * std::sin(2.0 * M_PI * f * r[0]);
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  rec.resume(rows);
+  io::Summary s;
+  rec.add_analysis(s);
+  return s;
+}
+
 TEST(ForceCoefficients, StrouhalNumberIsTheFrequencyTimesLOverU) {
   const Case c = testing::case_from_text(tank_with_floor_force(R"(
 [[analysis.oscillation]]
@@ -66,20 +84,9 @@ signal = "floor.cy"
 periods = 2
 strouhal = { length = 2.0, velocity = 0.15 }
 )"));
-  ProbeRecorder rec(c, ::testing::TempDir());
-  // A synthetic cl = 0.8 + 0.1 sin(2 pi f t) at f = 0.0405 Hz (St = 0.54), sampled at 1 s.
-  const std::size_t cols = rec.num_columns(), cy = rec.column("floor.cy", "");
+  // f = 0.0405 Hz (St = 0.54), sampled at 1 s for 200 s.
   const double f = 0.0405;
-  std::vector<double> rows;
-  for (int k = 0; k <= 200; ++k) {
-    std::vector<double> r(cols, 0.0);
-    r[0] = k;
-    r[cy] = 0.8 + 0.1 * std::sin(2.0 * M_PI * f * k);
-    rows.insert(rows.end(), r.begin(), r.end());
-  }
-  rec.resume(rows);
-  io::Summary s;
-  rec.add_analysis(s);
+  const io::Summary s = analyse_synthetic_cl(c, f, 1.0, 200.0);
   EXPECT_NEAR(std::get<double>(*s.find("strouhal")), f * 2.0 / 0.15, 0.01 * 0.54);
   EXPECT_NEAR(std::get<double>(*s.find("cl_mean")), 0.8, 0.005);
   EXPECT_NEAR(std::get<double>(*s.find("cl_amplitude")), 0.1, 0.005);
@@ -130,18 +137,7 @@ periods = 2
 smooth = 5.0
 strouhal = { length = 2.0, velocity = 0.15 }
 )"));
-  ProbeRecorder rec(c, ::testing::TempDir());
-  const std::size_t cols = rec.num_columns(), cy = rec.column("floor.cy", "");
-  std::vector<double> rows;
-  for (int k = 0; k <= 2000; ++k) {
-    std::vector<double> r(cols, 0.0);
-    r[0] = 0.1 * k;
-    r[cy] = 0.8 + 0.1 * std::sin(2.0 * M_PI * 0.51 * r[0]);
-    rows.insert(rows.end(), r.begin(), r.end());
-  }
-  rec.resume(rows);
-  io::Summary s;
-  rec.add_analysis(s);
+  const io::Summary s = analyse_synthetic_cl(c, 0.51, 0.1, 200.0);
   EXPECT_TRUE(std::isnan(std::get<double>(*s.find("strouhal"))));
   EXPECT_TRUE(std::isnan(std::get<double>(*s.find("cl_amplitude"))));
   EXPECT_NEAR(std::get<double>(*s.find("cl_mean")), 0.8, 1e-3);
