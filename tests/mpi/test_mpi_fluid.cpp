@@ -25,16 +25,13 @@
 #include "case/case.hpp"
 #include "ghostfsi/parallel/communicator.hpp"
 #include "integrator/simulation.hpp"
+#include "mpi_test_support.hpp"
 
 namespace ghostfsi {
 namespace {
 
-const parallel::Communicator& world() {
-  return parallel::Communicator::world();
-}
-const parallel::Communicator& single() {
-  return parallel::Communicator::single();
-}
+using testing::single;
+using testing::world;
 
 // id, x, y, vx, vy, rho of every owned particle, gathered to rank 0 and sorted by id.
 constexpr int kFields = 6;
@@ -122,11 +119,7 @@ Differences compare_with_serial(const Case& c, const char* label) {
 // physics summed in another order, which is all the decomposition changes (rank 0 only).
 Differences serial_order_sensitivity(const Case& c) {
   Simulation a(c, single()), b(c, single());
-  std::vector<std::uint32_t> rev(b.fluid().size());
-  for (std::size_t k = 0; k < rev.size(); ++k)
-    rev[k] = static_cast<std::uint32_t>(rev.size() - 1 - k);
-  sph::FluidState scratch;
-  b.fluid().permute(rev, scratch);
+  testing::reverse_particle_order(b);
   run_to_end(a);
   run_to_end(b);
   const Differences self =

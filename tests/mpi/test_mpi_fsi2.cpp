@@ -18,16 +18,13 @@
 #include "case/case.hpp"
 #include "ghostfsi/parallel/communicator.hpp"
 #include "integrator/simulation.hpp"
+#include "mpi_test_support.hpp"
 
 namespace ghostfsi {
 namespace {
 
-const parallel::Communicator& world() {
-  return parallel::Communicator::world();
-}
-const parallel::Communicator& single() {
-  return parallel::Communicator::single();
-}
+using testing::single;
+using testing::world;
 
 struct Measures {
   double tip_ux = 0.0, tip_uy = 0.0;  // m, probe A
@@ -39,13 +36,7 @@ struct Measures {
 
 Measures run(const Case& c, const parallel::Communicator& comm, bool reverse = false) {
   Simulation sim(c, comm);
-  if (reverse) {
-    std::vector<std::uint32_t> rev(sim.fluid().size());
-    for (std::size_t k = 0; k < rev.size(); ++k)
-      rev[k] = static_cast<std::uint32_t>(rev.size() - 1 - k);
-    sph::FluidState scratch;
-    sim.fluid().permute(rev, scratch);
-  }
+  if (reverse) testing::reverse_particle_order(sim);
   sim.initialise();
   while (!sim.finished()) sim.step();
   Measures m;
@@ -131,13 +122,7 @@ TEST(MpiOpenChannel, InflowAndOutflowAcrossRanksMatchSerial) {
                                  "inlet.ramp_time=0.05", "analysis.flux_t_from=0.0"});
   auto measure = [&](const parallel::Communicator& comm, bool reverse) {
     Simulation sim(c, comm);
-    if (reverse) {
-      std::vector<std::uint32_t> rev(sim.fluid().size());
-      for (std::size_t k = 0; k < rev.size(); ++k)
-        rev[k] = static_cast<std::uint32_t>(rev.size() - 1 - k);
-      sph::FluidState scratch;
-      sim.fluid().permute(rev, scratch);
-    }
+    if (reverse) testing::reverse_particle_order(sim);
     sim.initialise();
     while (!sim.finished()) sim.step();
     const auto& oc = sim.open_boundaries().counters();
