@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "analysis/oscillation.hpp"
+#include "csm_bar.hpp"
 #include "fem/meshers.hpp"
 #include "fem/selection.hpp"
 #include "fem/structure.hpp"
@@ -13,16 +14,7 @@ namespace ghostfsi::fem {
 namespace {
 
 StructureSpec csm(double damping) {
-  StructureSpec spec;
-  spec.damping = damping;
-  spec.gravity = {0.0, -2.0};
-  BodySpec bar;
-  bar.name = "bar";
-  bar.mesh = turek_hron_bar_mesh(40, 4);
-  bar.material = {MaterialModel::kSaintVenantKirchhoff, 1000.0, 1.4e6, 0.4};
-  bar.clamped = nodes_in_circle(bar.mesh, {0.2, 0.2}, 0.0500001);
-  spec.bodies.push_back(std::move(bar));
-  return spec;
+  return testing::csm_bar(damping);
 }
 
 TEST(TurekHron, Csm1StaticTipWithinOnePercent) {

@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "../fem/csm_bar.hpp"
 #include "fem/meshers.hpp"
 #include "fem/selection.hpp"
 #include "fem/structure.hpp"
@@ -20,15 +21,7 @@ const parallel::Communicator& comm() {
 }
 
 StructureSpec csm3() {
-  StructureSpec spec;
-  spec.gravity = {0.0, -2.0};
-  BodySpec bar;
-  bar.name = "bar";
-  bar.mesh = turek_hron_bar_mesh(40, 4);
-  bar.material = {MaterialModel::kSaintVenantKirchhoff, 1000.0, 1.4e6, 0.4};
-  bar.clamped = nodes_in_circle(bar.mesh, {0.2, 0.2}, 0.0500001);
-  spec.bodies.push_back(std::move(bar));
-  return spec;
+  return testing::csm_bar();
 }
 
 // max |a - b| over the entries [from, to) of two state vectors, and max |a| there.
