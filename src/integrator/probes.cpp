@@ -112,19 +112,13 @@ void ProbeRecorder::sample(const Simulation& sim) {
       rows_.insert(rows_.end(), u.begin(), u.end());
       continue;
     }
-    std::array<double, 3> v{};
-    if (sim.communicator().size() == 1) {
-      v = sph::interpolate_at(c.fluid.kernel, sim.grid(), c.fluid.h(), p.x, p.y, s.x.data(),
-                              s.y.data(), s.vx.data(), s.vy.data(), s.p.data(), s.m.data(),
-                              s.rho.data());
-    } else {
-      // Each rank's particles' share of the Shepard sums, added over the ranks.
-      auto sums = sph::interpolation_sums_at(c.fluid.kernel, sim.grid(), c.fluid.h(), p.x, p.y,
-                                             s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
-                                             s.p.data(), s.m.data(), s.rho.data());
-      sim.communicator().sum(sums.data(), sums.size());
-      v = sph::shepard_ratio(sums);
-    }
+    // Each rank's particles' share of the Shepard sums, added over the ranks (on one rank the
+    // sum is the identity).
+    auto sums = sph::interpolation_sums_at(c.fluid.kernel, sim.grid(), c.fluid.h(), p.x, p.y,
+                                           s.x.data(), s.y.data(), s.vx.data(), s.vy.data(),
+                                           s.p.data(), s.m.data(), s.rho.data());
+    sim.communicator().sum(sums.data(), sums.size());
+    const std::array<double, 3> v = sph::shepard_ratio(sums);
     rows_.insert(rows_.end(), v.begin(), v.end());
   }
   sample_forces(sim);

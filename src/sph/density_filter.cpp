@@ -73,14 +73,6 @@ std::array<double, 4> interpolation_sums_with(const Kernel& k, const parallel::C
   return {sw, su, sv, sp};
 }
 
-template <class Kernel>
-std::array<double, 3> interpolate_with(const Kernel& k, const parallel::CellGrid& grid, double px,
-                                       double py, const double* x, const double* y,
-                                       const double* vx, const double* vy, const double* p,
-                                       const double* m, const double* rho) {
-  return shepard_ratio(interpolation_sums_with(k, grid, px, py, x, y, vx, vy, p, m, rho));
-}
-
 }  // namespace
 
 void correct_density(KernelKind kind, const parallel::CellGrid& grid, double h, double omega,
@@ -105,15 +97,6 @@ std::array<double, 4> interpolation_sums_at(KernelKind kind, const parallel::Cel
                                             const double* p, const double* m, const double* rho) {
   return with_kernel(kind, h, [&](const auto& k) {
     return interpolation_sums_with(k, grid, px, py, x, y, vx, vy, p, m, rho);
-  });
-}
-
-std::array<double, 3> interpolate_at(KernelKind kind, const parallel::CellGrid& grid, double h,
-                                     double px, double py, const double* x, const double* y,
-                                     const double* vx, const double* vy, const double* p,
-                                     const double* m, const double* rho) {
-  return with_kernel(kind, h, [&](const auto& k) {
-    return interpolate_with(k, grid, px, py, x, y, vx, vy, p, m, rho);
   });
 }
 

@@ -23,15 +23,10 @@ void correct_density(KernelKind kind, const parallel::CellGrid& grid, double h, 
                      const double* wall_w, const double* wall_dw, double* rho_out,
                      const boundary::WallSegments* walls = nullptr);
 
-// Shepard-normalised interpolation of vx, vy, p at a point: sum_j f_j W V_j / sum_j W V_j.
-// Returns NaN for all three where no particle is within the support.
-std::array<double, 3> interpolate_at(KernelKind kind, const parallel::CellGrid& grid, double h,
-                                     double px, double py, const double* x, const double* y,
-                                     const double* vx, const double* vy, const double* p,
-                                     const double* m, const double* rho);
-
-// The sums behind interpolate_at, {sum W V, sum vx W V, sum vy W V, sum p W V}: partial sums
-// over each rank's particles add up to the whole (MPI runs), and shepard_ratio divides them.
+// Shepard-normalised interpolation of vx, vy, p at a point, sum_j f_j W V_j / sum_j W V_j, in
+// two parts: the sums {sum W V, sum vx W V, sum vy W V, sum p W V} (partial sums over each
+// rank's particles add up to the whole in MPI runs), and shepard_ratio, which divides them and
+// gives NaN for all three where no particle is within the support.
 std::array<double, 4> interpolation_sums_at(KernelKind kind, const parallel::CellGrid& grid,
                                             double h, double px, double py, const double* x,
                                             const double* y, const double* vx, const double* vy,
