@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A run on NP ranks stopped after its first checkpoint and restarted on NP ranks ends
-# with the same outputs, bit for bit, as the same run left alone (Poiseuille, 0.5 s).
+# with the same outputs, bit for bit, as the same run left alone (Poiseuille, 2 s: long enough
+# that the stop lands mid-run; at 0.5 s an idle machine had finished before mpirun passed it on).
 # usage: restart_test.sh GHOSTFSI_EXE SOURCE_DIR MPIEXEC NP
 set -euo pipefail
 exe=$1 src=$2 mpiexec=$3 np=$4
@@ -8,7 +9,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 run() {
   OMP_NUM_THREADS=1 exec "$mpiexec" --oversubscribe --allow-run-as-root -np "$np" "$exe" run \
-    "$src/cases/poiseuille.toml" --set time.t_end=0.5 --set output.checkpoint_every=0.01 \
+    "$src/cases/poiseuille.toml" --set time.t_end=2.0 --set output.checkpoint_every=0.01 \
     --set output.fields_every=0.05 --set analysis.poiseuille.t_transient=0.01 --quiet "$@"
 }
 (run --out "$work/ref" > /dev/null)
