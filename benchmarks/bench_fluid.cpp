@@ -47,7 +47,7 @@ void BM_NeighbourBuild(benchmark::State& state) {
   auto& sim = warmed(static_cast<int>(state.range(0)));
   auto grid = sim.grid();
   auto s = sim.fluid();
-  ghostfsi::sph::FluidState scratch;
+  ghostfsi::sph::PermuteScratch scratch;
   for (auto _ : state) {
     grid.bin(s.x.data(), s.y.data(), s.size());
     s.permute(grid.order(), scratch);

@@ -147,9 +147,10 @@ class Simulation {
   sph::FluidState s_;
   // Per-step scratch in sorted order: evaluation velocity and density, 1/rho, m/rho, p/rho^2.
   std::vector<double> vxe_, vye_, rhoe_, inv_rho_, vol_, p_over_rho2_;
-  sph::FluidState reorder_scratch_;
-  sph::FluidState gathered_;  // rank 0's copy of every rank's particles, for output
-  mutable sph::FluidState whole_, whole_scratch_;  // whole_fluid()
+  sph::PermuteScratch reorder_scratch_;
+  sph::FluidState gathered_;       // rank 0's copy of every rank's particles, for output
+  mutable sph::FluidState whole_;  // whole_fluid()
+  mutable sph::PermuteScratch whole_scratch_;
   mutable parallel::CellGrid whole_grid_;
 
   PassTimers timers_;

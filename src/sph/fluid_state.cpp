@@ -35,30 +35,46 @@ void FluidState::remove_flagged(const std::vector<std::uint8_t>& flag) {
   n_owned = size();
 }
 
-void FluidState::permute(const std::vector<std::uint32_t>& order, FluidState& scratch) {
+void FluidState::permute(const std::vector<std::uint32_t>& order, PermuteScratch& scratch) {
   const std::size_t n = size();
-  scratch.resize(n);
+  // From one step to the next few particles change cell (FSI2 at dx = 0.005: about 1 %), so
+  // mostly only those entries are copied, instead of every array read and written whole.
+  auto& moved = scratch.moved;
+  moved.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (order[k] != k) moved.push_back(static_cast<std::uint32_t>(k));
+  }
+  FluidState& g = scratch.arrays;
+  if (moved.size() * 8 < n) {
+    for_each_array_with(g, [&](auto& a, auto& tmp) {
+      tmp.resize(moved.size());
+      for (std::size_t q = 0; q < moved.size(); ++q) tmp[q] = a[order[moved[q]]];
+      for (std::size_t q = 0; q < moved.size(); ++q) a[moved[q]] = tmp[q];
+    });
+    return;
+  }
+  g.resize(n);
   // One loop for all arrays: a single barrier, which matters when the cores are shared.
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t o = order[k];
-    scratch.x[k] = x[o];
-    scratch.y[k] = y[o];
-    scratch.vx[k] = vx[o];
-    scratch.vy[k] = vy[o];
-    scratch.rho[k] = rho[o];
-    scratch.p[k] = p[o];
-    scratch.m[k] = m[o];
-    scratch.ax[k] = ax[o];
-    scratch.ay[k] = ay[o];
-    scratch.drho[k] = drho[o];
-    scratch.shift_x[k] = shift_x[o];
-    scratch.shift_y[k] = shift_y[o];
-    scratch.id[k] = id[o];
-    scratch.zone[k] = zone[o];
+    g.x[k] = x[o];
+    g.y[k] = y[o];
+    g.vx[k] = vx[o];
+    g.vy[k] = vy[o];
+    g.rho[k] = rho[o];
+    g.p[k] = p[o];
+    g.m[k] = m[o];
+    g.ax[k] = ax[o];
+    g.ay[k] = ay[o];
+    g.drho[k] = drho[o];
+    g.shift_x[k] = shift_x[o];
+    g.shift_y[k] = shift_y[o];
+    g.id[k] = id[o];
+    g.zone[k] = zone[o];
   }
-  scratch.n_owned = n_owned;
-  std::swap(*this, scratch);
+  g.n_owned = n_owned;
+  std::swap(*this, g);
 }
 
 }  // namespace ghostfsi::sph

@@ -12,6 +12,8 @@ namespace ghostfsi::sph {
 // an inlet's carry the prescribed velocity, an outlet's the prescribed pressure.
 enum class Zone : std::uint8_t { fluid = 0, inlet = 1, outlet = 2 };
 
+struct PermuteScratch;
+
 struct FluidState {
   // Primary state, advanced by the integrator (SI units).
   std::vector<double> x, y;    // position, m
@@ -30,9 +32,9 @@ struct FluidState {
 
   [[nodiscard]] std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
-  // Reorders every array so that new[k] = old[order[k]], in one parallel pass that fills
-  // `scratch` (kept by the caller to avoid reallocation) and then swaps it in.
-  void permute(const std::vector<std::uint32_t>& order, FluidState& scratch);
+  // Reorders every array so that new[k] = old[order[k]]. `scratch` is kept by the caller to
+  // avoid reallocation.
+  void permute(const std::vector<std::uint32_t>& order, PermuteScratch& scratch);
   // Appends a copy of particle i (the caller then sets what differs) and returns its index.
   std::size_t push_copy(std::size_t i);
   // The zone of each of the first n particles as integers (0 fluid, 1 inlet, 2 outlet), for files.
@@ -53,6 +55,18 @@ struct FluidState {
     f(id);
     f(zone);
   }
+  // f(a, b) for every per-particle array a of this state and the same array b of `other`.
+  template <class F>
+  void for_each_array_with(FluidState& other, F&& f) {
+    f(x, other.x), f(y, other.y), f(vx, other.vx), f(vy, other.vy), f(rho, other.rho);
+    f(p, other.p), f(m, other.m), f(ax, other.ax), f(ay, other.ay), f(drho, other.drho);
+    f(shift_x, other.shift_x), f(shift_y, other.shift_y), f(id, other.id), f(zone, other.zone);
+  }
+};
+
+struct PermuteScratch {
+  FluidState arrays;
+  std::vector<std::uint32_t> moved;  // the k with order[k] != k
 };
 
 }  // namespace ghostfsi::sph

@@ -24,7 +24,7 @@ inline void reverse_particle_order(Simulation& sim) {
   std::vector<std::uint32_t> rev(sim.fluid().size());
   for (std::size_t k = 0; k < rev.size(); ++k)
     rev[k] = static_cast<std::uint32_t>(rev.size() - 1 - k);
-  sph::FluidState scratch;
+  sph::PermuteScratch scratch;
   sim.fluid().permute(rev, scratch);
 }
 

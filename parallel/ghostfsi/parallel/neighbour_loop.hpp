@@ -2,6 +2,8 @@
 // and the inner loop over the neighbours of one point. Physics supplies the bodies.
 #pragma once
 
+#include <omp.h>
+
 #include <cstdint>
 
 #include "ghostfsi/parallel/cell_grid.hpp"
@@ -46,21 +48,48 @@ GHOSTFSI_FORCE_INLINE void for_each_neighbour(const CellRange* ranges, int n_ran
   flush();
 }
 
-// Calls particle(i, ranges, n_ranges) for every sorted particle, cells shared out among threads.
+// The first cell whose points start at or after sorted index k (ncell when none does).
+inline int first_cell_at(const CellGrid& grid, int ncell, std::uint32_t k) {
+  int lo = 0, hi = ncell;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (grid.cell_begin(mid) < k) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+// Calls particle(i, ranges, n_ranges) for every sorted particle. Each thread takes one block of
+// whole cells holding an equal share of the particles: a particle then stays on the same core
+// in every pass and in the integration loops (static over the sorted index), where handing out
+// cells dynamically moved it between cores and their caches (benchmarks/README.md).
 // Each call may write only particle i's outputs: that is what makes the pass race-free.
 template <class Particle>
 inline void for_each_particle_by_cell(const CellGrid& grid, Particle&& particle) {
   const int nx = grid.nx();
   const int ncell = grid.nx() * grid.ny();
-#pragma omp parallel for schedule( \
-    dynamic, 16) if (static_cast <long>(grid.cell_end(ncell - 1)) > kMinParallelPairs)
-  for (int c = 0; c < ncell; ++c) {
-    const std::uint32_t cb = grid.cell_begin(c);
-    const std::uint32_t ce = grid.cell_end(c);
-    if (cb == ce) continue;
-    CellRange ranges[9];
-    const int nr = grid.neighbour_ranges(c % nx, c / nx, ranges);
-    for (std::uint32_t i = cb; i < ce; ++i) particle(i, ranges, nr);
+  const std::uint32_t total = grid.cell_begin(ncell);
+#pragma omp parallel if (static_cast <long>(total) > kMinParallelPairs)
+  {
+    const auto threads = static_cast<std::uint64_t>(omp_get_num_threads());
+    const auto t = static_cast<std::uint64_t>(omp_get_thread_num());
+    const int c0 =
+        t == 0 ? 0 : first_cell_at(grid, ncell, static_cast<std::uint32_t>(total * t / threads));
+    const int c1 =
+        t + 1 == threads
+            ? ncell
+            : first_cell_at(grid, ncell, static_cast<std::uint32_t>(total * (t + 1) / threads));
+    for (int c = c0; c < c1; ++c) {
+      const std::uint32_t cb = grid.cell_begin(c);
+      const std::uint32_t ce = grid.cell_end(c);
+      if (cb == ce) continue;
+      CellRange ranges[9];
+      const int nr = grid.neighbour_ranges(c % nx, c / nx, ranges);
+      for (std::uint32_t i = cb; i < ce; ++i) particle(i, ranges, nr);
+    }
   }
 }
 
