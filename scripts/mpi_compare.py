@@ -13,8 +13,9 @@ try:
 except ImportError:
     sys.exit(77)
 
-# Timings and run facts, not results: wall_seconds, the passes' seconds_* and the rate.
-IGNORED = {"wall_seconds", "threads", "ranks", "case", "status", "particle_steps_per_second"}
+# Timings and run facts, not results: wall_seconds, the passes' seconds_*, the rate, re-cuts.
+IGNORED = {"wall_seconds", "threads", "ranks", "case", "status", "particle_steps_per_second",
+           "rebalances"}
 
 
 def rel(a, b):

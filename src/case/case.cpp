@@ -137,7 +137,10 @@ ParallelSpec parse_parallel(const Table& root) {
   if (!t) return p;
   p.rebalance_imbalance = t->non_negative_or(
       "rebalance_imbalance", p.rebalance_imbalance,
-      "largest rank's particles over the mean, minus 1, that re-cuts the slabs (0: never)");
+      "largest rank's cost over the mean, minus 1, that re-cuts the slabs (0: never)");
+  p.near_wall_weight = t->positive_or(
+      "near_wall_weight", p.near_wall_weight,
+      "cost of a fluid particle near a wall in units of one away from walls, for the slab cuts");
   return p;
 }
 

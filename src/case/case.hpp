@@ -57,9 +57,13 @@ struct OutputSpec {
 
 // The MPI domain decomposition (read in every build; used only on several ranks).
 struct ParallelSpec {
-  // Re-cut the fluid's slabs by particle count when the fullest rank holds more than
-  // (1 + rebalance_imbalance) times the mean; 0 never re-cuts.
-  double rebalance_imbalance = 0.1;
+  // Re-cut the fluid's slabs when the dearest rank costs more than (1 + rebalance_imbalance)
+  // times the mean; 0 never re-cuts.
+  double rebalance_imbalance = 0.05;
+  // The cost of a fluid particle in a cell near a wall, in units of one away from walls
+  // (> 0): the ghost pass makes it about 10-14 times dearer (FSI2 at dx = 0.005, the airfoil
+  // at 0.03; benchmarks/README.md). The slabs are cut, and their imbalance measured, by cost.
+  double near_wall_weight = 12.0;
 };
 
 enum class InitialField { rest, uniform, taylor_green, hydrostatic };

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <numeric>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace ghostfsi {
 
@@ -40,14 +43,22 @@ int FluidDecomposition::owner(double x) const {
   return static_cast<int>(it - (cuts_.begin() + 1));
 }
 
-bool FluidDecomposition::cuts_by_count(const std::vector<double>& xs,
-                                       std::vector<double>& cuts) const {
+bool FluidDecomposition::cuts_by_weight(const std::vector<double>& xs, const std::vector<double>& w,
+                                        std::vector<double>& cuts) const {
   const int p = comm_->size();
   cuts.assign(p + 1, x_min_);
   cuts[p] = x_max_;
+  const double total = w.empty() ? 0.0 : std::accumulate(w.begin(), w.end(), 0.0);
+  std::size_t k = 0;
+  double below = 0.0;  // the weight of xs[0, k)
   for (int r = 1; r < p; ++r) {
-    // Between the k-th and (k+1)-th smallest x: equal counts, a cut between lattice columns.
-    const std::size_t k = xs.size() * static_cast<std::size_t>(r) / static_cast<std::size_t>(p);
+    if (w.empty()) {
+      // Between the k-th and (k+1)-th smallest x: equal counts, a cut between lattice columns.
+      k = xs.size() * static_cast<std::size_t>(r) / static_cast<std::size_t>(p);
+    } else {
+      const double share = total * r / p;
+      while (k < xs.size() && below + w[k] <= share) below += w[k++];
+    }
     cuts[r] =
         k == 0 || k >= xs.size() ? x_min_ + (x_max_ - x_min_) * r / p : 0.5 * (xs[k - 1] + xs[k]);
   }
@@ -67,7 +78,7 @@ void FluidDecomposition::initialise(sph::FluidState& s) {
   const int p = comm_->size();
   std::vector<double> xs(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(s.n_owned));
   std::sort(xs.begin(), xs.end());
-  if (!cuts_by_count(xs, cuts_)) {
+  if (!cuts_by_weight(xs, {}, cuts_)) {
     // A halo from the adjacent slabs only: every slab at least one support radius wide.
     for (int r = 0; r < p; ++r) {
       if (cuts_[r + 1] - cuts_[r] >= support_) continue;
@@ -86,13 +97,16 @@ void FluidDecomposition::keep_own(sph::FluidState& s) {
   s.remove_flagged(flag_);
 }
 
-bool FluidDecomposition::rebalance(const sph::FluidState& s, double imbalance) {
+bool FluidDecomposition::rebalance(const sph::FluidState& s, double imbalance,
+                                   const std::vector<double>& weight) {
   if (!active() || imbalance <= 0.0) return false;
   const int p = comm_->size();
-  // Every rank's count in one exact sum (each rank fills its own entry).
+  const auto n = static_cast<std::ptrdiff_t>(s.n_owned);
+  // Every rank's cost in one exact sum (each rank fills its own entry).
   auto& counts = counts_;  // reused: this runs every step
   counts.assign(p, 0.0);
-  counts[comm_->rank()] = static_cast<double>(s.n_owned);
+  counts[comm_->rank()] = weight.empty() ? static_cast<double>(s.n_owned)
+                                         : std::accumulate(weight.begin(), weight.end(), 0.0);
   comm_->sum(counts.data(), counts.size());
   double total = 0.0, largest = 0.0;
   for (double c : counts) {
@@ -100,16 +114,25 @@ bool FluidDecomposition::rebalance(const sph::FluidState& s, double imbalance) {
     largest = std::max(largest, c);
   }
   if (largest <= (1.0 + imbalance) * total / p) return false;
-  std::vector<double> local(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(s.n_owned));
-  std::vector<double> xs, cuts(p + 1, 0.0);
+  std::vector<double> local(s.x.begin(), s.x.begin() + n);
+  std::vector<double> xs, ws, cuts(p + 1, 0.0);
   comm_->gather(local, xs, recv_counts_);
+  if (!weight.empty()) comm_->gather(weight, ws, recv_counts_);
   double ok = 0.0;
   if (comm_->is_root()) {
-    std::sort(xs.begin(), xs.end());
-    ok = cuts_by_count(xs, cuts) ? 1.0 : 0.0;
+    if (ws.empty()) {
+      std::sort(xs.begin(), xs.end());
+    } else {
+      // x and weight sorted together, ties by weight: the same cuts however the ranks held them
+      std::vector<std::pair<double, double>> xw(xs.size());
+      for (std::size_t k = 0; k < xs.size(); ++k) xw[k] = {xs[k], ws[k]};
+      std::sort(xw.begin(), xw.end());
+      for (std::size_t k = 0; k < xs.size(); ++k) std::tie(xs[k], ws[k]) = xw[k];
+    }
+    ok = cuts_by_weight(xs, ws, cuts) ? 1.0 : 0.0;
   }
   comm_->broadcast(&ok, 1);
-  if (ok == 0.0) return false;  // the old cuts stay: no valid cut by count now
+  if (ok == 0.0) return false;  // the old cuts stay: no valid cut now
   comm_->broadcast(cuts.data(), cuts.size());
   cuts_ = cuts;
   ++rebalances_;

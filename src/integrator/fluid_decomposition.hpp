@@ -45,11 +45,13 @@ class FluidDecomposition {
   void gather(const sph::FluidState& s, sph::FluidState& all) const;
   // [a, b] must stay in one slab whatever rebalance() does (an open boundary's buffer).
   void keep_in_one_slab(double a, double b) { together_.push_back({a, b}); }
-  // When the fullest rank holds more than (1 + imbalance) times the mean number of particles,
-  // new cuts by particle count (as initialise) for the next migrate(), which then moves
-  // particles to their new ranks; kept only if no slab gets narrower than the halo width and
-  // no keep_in_one_slab interval is cut. Collective; returns whether the cuts changed.
-  bool rebalance(const sph::FluidState& s, double imbalance);
+  // When the dearest rank costs more than (1 + imbalance) times the mean, new cuts of equal
+  // cost for the next migrate(), which then moves particles to their new ranks; kept only if
+  // no slab gets narrower than the halo width and no keep_in_one_slab interval is cut. The
+  // cost is the sum of `weight` (one per owned particle), or the particle count when it is
+  // empty. Collective; returns whether the cuts changed.
+  bool rebalance(const sph::FluidState& s, double imbalance,
+                 const std::vector<double>& weight = {});
   [[nodiscard]] long rebalances() const { return rebalances_; }
   // Sends every particle outside this rank's slab to the rank whose slab holds it.
   void migrate(sph::FluidState& s);
@@ -73,9 +75,11 @@ class FluidDecomposition {
 
  private:
   [[nodiscard]] int owner(double x) const;
-  // Cuts of sorted x into equal counts; false if a slab would be narrower than the support or
-  // an interval of together_ would be cut.
-  bool cuts_by_count(const std::vector<double>& xs, std::vector<double>& cuts) const;
+  // Cuts of sorted x into equal counts, or equal sums of w (sorted with x) when w is not
+  // empty; false if a slab would be narrower than the support or an interval of together_
+  // would be cut.
+  bool cuts_by_weight(const std::vector<double>& xs, const std::vector<double>& w,
+                      std::vector<double>& cuts) const;
   void keep_own(sph::FluidState& s);
   void send_record(const sph::FluidState& s, std::size_t i, std::vector<double>& buf) const;
   void append_records(sph::FluidState& s, const std::vector<double>& recv) const;
@@ -97,7 +101,7 @@ class FluidDecomposition {
   mutable std::vector<double> recv_;  // also gather()'s, a const operation on the slabs
   mutable std::vector<int> recv_counts_;
   std::vector<std::uint8_t> flag_;
-  std::vector<double> counts_;  // rebalance(): particles per rank
+  std::vector<double> counts_;  // rebalance(): cost per rank
 };
 
 }  // namespace ghostfsi

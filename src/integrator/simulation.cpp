@@ -210,6 +210,20 @@ void Simulation::apply_segment_forces_to_structure() {
   }
 }
 
+const std::vector<double>& Simulation::slab_cost() {
+  cost_.clear();
+  if (!has_walls_) return cost_;  // every particle alike: the count
+  const double near = case_.parallel.near_wall_weight;
+  cost_.resize(s_.n_owned);
+  for (std::size_t i = 0; i < s_.n_owned; ++i) {
+    const int ix = grid_.cell_x(s_.x[i]);
+    const int iy = grid_.cell_y(s_.y[i]);
+    const bool inside = ix >= 0 && ix < grid_.nx() && iy >= 0 && iy < grid_.ny();
+    cost_[i] = inside && walls_.near_wall(iy * grid_.nx() + ix) ? near : 1.0;
+  }
+  return cost_;
+}
+
 void Simulation::evaluate_rates(double dt) {
   const std::size_t n = s_.size();
   std::optional<ScopedPass> pass(std::in_place, timers_, PassTimers::neighbour_search);
@@ -485,10 +499,11 @@ void Simulation::advance_fluid(double dt) {
     s_.x[i] = x;
     s_.y[i] = y;
   }
-  // On several ranks: new slabs if the counts drifted apart (parallel.rebalance_imbalance),
-  // particles that left their slab move, then the halo is added.
+  // On several ranks: new slabs if the ranks' costs drifted apart
+  // (parallel.rebalance_imbalance), particles that left their slab move, then the halo is added.
   pass.emplace(timers_, PassTimers::exchange);
-  (void)decomp_.rebalance(s_, case_.parallel.rebalance_imbalance);
+  if (decomp_.active())
+    (void)decomp_.rebalance(s_, case_.parallel.rebalance_imbalance, slab_cost());
   decomp_.migrate(s_);
   decomp_.attach_halo(s_);
   pass.reset();
@@ -969,6 +984,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
                 static_cast<std::int64_t>(structure_ ? structure_->segments().size() : 0));
     summary.set("threads", static_cast<std::int64_t>(omp_get_max_threads()));
     summary.set("ranks", static_cast<std::int64_t>(comm_->size()));
+    summary.set("rebalances", static_cast<std::int64_t>(decomp_.rebalances()));
     if (case_.has_fluid) {
       summary.set("h", model_.h);
       summary.set("c0", model_.c);
@@ -1111,6 +1127,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
       summary.set("steps", step_);
       summary.set("t", t_);
       summary.set("ranks", static_cast<std::int64_t>(comm_->size()));
+    summary.set("rebalances", static_cast<std::int64_t>(decomp_.rebalances()));
       summary.write(out / (comm_->is_root() ? std::string("summary.json")
                                             : fmt::format("summary_rank{}.json", comm_->rank())));
       throw;

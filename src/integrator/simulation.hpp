@@ -117,6 +117,9 @@ class Simulation {
   void check_wall_density() const;
   void apply_segment_forces_to_structure();
   void evaluate_rates(double dt);
+  // Each owned particle's cost for the slab cuts: parallel.near_wall_weight in a cell near a
+  // wall, 1 elsewhere; empty (cut by count) in a scene without walls.
+  const std::vector<double>& slab_cost();
   void update_pressure_and_limits();
   [[nodiscard]] double stable_dt() const;
   [[nodiscard]] double momentum_residual() const;
@@ -148,6 +151,7 @@ class Simulation {
   // Per-step scratch in sorted order: evaluation velocity and density, 1/rho, m/rho, p/rho^2.
   std::vector<double> vxe_, vye_, rhoe_, inv_rho_, vol_, p_over_rho2_;
   sph::PermuteScratch reorder_scratch_;
+  std::vector<double> cost_;       // slab_cost()
   sph::FluidState gathered_;       // rank 0's copy of every rank's particles, for output
   mutable sph::FluidState whole_;  // whole_fluid()
   mutable sph::PermuteScratch whole_scratch_;

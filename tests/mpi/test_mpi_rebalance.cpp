@@ -11,6 +11,7 @@
 #include "case/case.hpp"
 #include "case/reader.hpp"
 #include "ghostfsi/parallel/communicator.hpp"
+#include "integrator/fluid_decomposition.hpp"
 #include "integrator/simulation.hpp"
 
 namespace ghostfsi {
@@ -110,6 +111,45 @@ TEST(MpiRebalance, DriftingSlugIsReCutAndMatchesSerial) {
   // 51 re-cuts); 1e-9 is the Taylor-Green bound of test_mpi_fluid.cpp.
   EXPECT_LE(dxm / c.fluid.dx, 1e-9);
   EXPECT_LE(dvm / vmax, 1e-9);
+}
+
+// Cuts by cost: 1000 particles along [0, 1) m, ten times dearer below x = 0.2 m (a wall's
+// ghosts), as Simulation::slab_cost weighs them. Every slab must then cost the mean to within
+// one dear particle; the cut by count would give the first of 2 ranks 1.9 times the second.
+TEST(MpiRebalance, CutsByCostGiveEqualCosts) {
+  const parallel::Communicator& c = world();
+  if (c.size() < 2) GTEST_SKIP() << "needs several ranks";
+  const int n = 1000;
+  auto weight_at = [](double x) { return x < 0.2 ? 10.0 : 1.0; };
+  sph::FluidState s;
+  s.resize(n);
+  for (int k = 0; k < n; ++k) {
+    s.x[k] = (k + 0.5) / n;
+    s.y[k] = 0.5;
+    s.id[k] = k;
+  }
+  FluidDecomposition d(c, 0.0, 1.0, false, 0.01);
+  d.initialise(s);
+  std::vector<double> w(s.n_owned);
+  for (std::size_t i = 0; i < s.n_owned; ++i) w[i] = weight_at(s.x[i]);
+  ASSERT_TRUE(d.rebalance(s, 0.01, w));
+  const auto& cuts = d.cuts();
+  std::vector<double> cost(c.size(), 0.0);
+  double total = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double x = (k + 0.5) / n;
+    const int r =
+        static_cast<int>(std::upper_bound(cuts.begin() + 1, cuts.end() - 1, x) - cuts.begin()) - 1;
+    cost[r] += weight_at(x);
+    total += weight_at(x);
+  }
+  for (int r = 0; r < c.size(); ++r)
+    EXPECT_NEAR(cost[r], total / c.size(), 10.0) << "slab " << r << " of " << c.size();
+  // Once the particles have moved to their new slabs the ranks are balanced: no second re-cut.
+  d.migrate(s);
+  w.resize(s.n_owned);
+  for (std::size_t i = 0; i < s.n_owned; ++i) w[i] = weight_at(s.x[i]);
+  EXPECT_FALSE(d.rebalance(s, 0.01, w));
 }
 
 }  // namespace
