@@ -1127,7 +1127,7 @@ io::Summary Simulation::run(const RunOptions& opt) {
       summary.set("steps", step_);
       summary.set("t", t_);
       summary.set("ranks", static_cast<std::int64_t>(comm_->size()));
-    summary.set("rebalances", static_cast<std::int64_t>(decomp_.rebalances()));
+      summary.set("rebalances", static_cast<std::int64_t>(decomp_.rebalances()));
       summary.write(out / (comm_->is_root() ? std::string("summary.json")
                                             : fmt::format("summary_rank{}.json", comm_->rank())));
       throw;
