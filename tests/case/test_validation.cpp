@@ -1,6 +1,7 @@
 // Bad input stops with a message that names the file, the line, the key and the fix.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "../test_support.hpp"
@@ -208,14 +209,16 @@ TEST(CaseValidation, PoiseuilleBodyForceMustLieAlongThePlates) {
   EXPECT_NE(e.find("across"), std::string::npos) << e;
 }
 
+// Every case file shipped in cases/, so a new one is checked without being listed here.
 TEST(CaseValidation, RepositoryCasesAreValid) {
-  for (const char* name :
-       {"taylor_green", "still_water", "still_water_44", "poiseuille", "couette",
-        "poiseuille_rotated", "poiseuille_closed", "turek_hron_csm1", "turek_hron_csm3"}) {
-    EXPECT_NO_THROW(
-        ghostfsi::load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/" + name + ".toml"))
-        << name;
+  int n = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(GHOSTFSI_SOURCE_DIR) + "/cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(ghostfsi::load_case_file(entry.path().string())) << entry.path();
+    ++n;
   }
+  EXPECT_GE(n, 17);  // the cases of issues 2 to 6
 }
 
 }  // namespace
