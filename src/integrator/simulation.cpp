@@ -879,26 +879,19 @@ void Simulation::add_analysis(io::Summary& s) const {
     const auto& oc = open_.counters();
     const double span = oc.flux_time;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    s.set("inflow_rate", span > 0.0 ? oc.flux_in_integral / span : nan);    // kg/(s m)
-    s.set("outflow_rate", span > 0.0 ? oc.flux_out_integral / span : nan);  // kg/(s m)
-    s.set("inflow_crossings_rate", span > 0.0 ? oc.mass_in / span : nan);   // kg/(s m)
-    s.set("outflow_crossings_rate", span > 0.0 ? oc.mass_out / span : nan);
-    s.set("backflow_mass", oc.mass_lost);  // kg/m, whole run
     std::int64_t buffer = 0;
     for (const auto z : s_.zone) buffer += z != sph::Zone::fluid;
-    s.set("buffer_particles", buffer);
-    if (comm_->size() > 1) {
-      // Each rank counted what crossed on its slab; the time span is the same everywhere.
-      double c[6] = {oc.flux_in_integral, oc.flux_out_integral, oc.mass_in,
-                     oc.mass_out,         oc.mass_lost,         static_cast<double>(buffer)};
-      comm_->sum(c, 6);
-      s.set("inflow_rate", span > 0.0 ? c[0] / span : nan);
-      s.set("outflow_rate", span > 0.0 ? c[1] / span : nan);
-      s.set("inflow_crossings_rate", span > 0.0 ? c[2] / span : nan);
-      s.set("outflow_crossings_rate", span > 0.0 ? c[3] / span : nan);
-      s.set("backflow_mass", c[4]);
-      s.set("buffer_particles", static_cast<std::int64_t>(c[5]));
-    }
+    // Each rank counted what crossed on its slab (the sum is the identity on one rank); the
+    // time span is the same everywhere.
+    double c[6] = {oc.flux_in_integral, oc.flux_out_integral, oc.mass_in,
+                   oc.mass_out,         oc.mass_lost,         static_cast<double>(buffer)};
+    comm_->sum(c, 6);
+    s.set("inflow_rate", span > 0.0 ? c[0] / span : nan);            // kg/(s m)
+    s.set("outflow_rate", span > 0.0 ? c[1] / span : nan);           // kg/(s m)
+    s.set("inflow_crossings_rate", span > 0.0 ? c[2] / span : nan);  // kg/(s m)
+    s.set("outflow_crossings_rate", span > 0.0 ? c[3] / span : nan);
+    s.set("backflow_mass", c[4]);  // kg/m, whole run
+    s.set("buffer_particles", static_cast<std::int64_t>(c[5]));
   }
   if (case_.poiseuille) {
     s.set("velocity_l2_error_transient", poiseuille_transient_error_);
