@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace ghostfsi::parallel {
@@ -32,7 +33,7 @@ CellGrid::CellGrid(const GridSpec& spec) : spec_(spec) {
   inv_cx_ = 1.0 / cx_;
   inv_cy_ = 1.0 / cy_;
   start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  owned_end_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+  halo_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
 }
 
 int CellGrid::cell_x(double x) const {
@@ -53,6 +54,7 @@ bool CellGrid::bin(const double* x, const double* y, std::size_t n, std::size_t 
   cell_of_.resize(n);
   order_.resize(n);
   std::fill(start_.begin(), start_.end(), 0U);
+  std::fill(halo_start_.begin(), halo_start_.end(), 0U);
   for (std::size_t k = 0; k < n; ++k) {
     const int i = cell_x(x[k]);
     const int j = cell_y(y[k]);
@@ -62,19 +64,33 @@ bool CellGrid::bin(const double* x, const double* y, std::size_t n, std::size_t 
     }
     const auto c = static_cast<std::uint32_t>(j * nx_ + i);
     cell_of_[k] = c;
-    ++start_[c + 1];
+    ++(k < n_owned ? start_ : halo_start_)[c + 1];
   }
-  for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
+  halo_start_[0] = static_cast<std::uint32_t>(n_owned);
+  for (std::size_t c = 0; c < ncell; ++c) {
+    start_[c + 1] += start_[c];
+    halo_start_[c + 1] += halo_start_[c];
+  }
+  has_halo_ = n > n_owned;
   // Stable placement: particles keep their relative order inside a cell, so a restart
   // from a checkpoint written in sorted order reproduces the same order bit for bit.
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t k = 0; k < n_owned; ++k)
     order_[fill_[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
-  // Where each cell's owned points end and its halo points (if any) begin.
-  std::copy(fill_.begin(), fill_.end(), owned_end_.begin());
-  for (std::size_t k = n_owned; k < n; ++k)
-    order_[fill_[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+  if (has_halo_) {
+    fill_.assign(halo_start_.begin(), halo_start_.end() - 1);
+    for (std::size_t k = n_owned; k < n; ++k)
+      order_[fill_[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+  }
   return true;
+}
+
+void CellGrid::drop_halo() {
+  const std::uint32_t n_owned = start_.back();
+  std::fill(halo_start_.begin(), halo_start_.end(), n_owned);
+  has_halo_ = false;
+  order_.resize(n_owned);
+  std::iota(order_.begin(), order_.end(), 0U);
 }
 
 int CellGrid::neighbour_ranges(int ix, int iy, CellRange* out) const {
@@ -90,6 +106,19 @@ int CellGrid::neighbour_ranges(int ix, int iy, CellRange* out) const {
       continue;
     }
     out[count++] = {start_[c.cell], start_[c.cell + 1], c.shift_x, c.shift_y};
+  }
+  if (!has_halo_) return count;
+  const int owned = count;
+  for (int q = 0; q < n; ++q) {
+    const ShiftedCell& c = cells[q];
+    const std::uint32_t b = halo_start_[c.cell], e = halo_start_[c.cell + 1];
+    if (b == e) continue;
+    if (count > owned && out[count - 1].end == b && out[count - 1].shift_x == c.shift_x &&
+        out[count - 1].shift_y == c.shift_y) {
+      out[count - 1].end = e;  // the halo is sorted row-major too
+      continue;
+    }
+    out[count++] = {b, e, c.shift_x, c.shift_y};
   }
   return count;
 }

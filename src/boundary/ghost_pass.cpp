@@ -112,7 +112,7 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           // ghosts must cancel; with the fluid's own lattice sum it cancels exactly. Each
           // segment takes the share of its ghosts in sum W V.
           double sfx = 0.0, sfy = 0.0;
-          parallel::CellRange ranges[9];
+          parallel::CellRange ranges[parallel::kMaxRanges];
           const int nr = grid.neighbour_ranges(c % nx, c / nx, ranges);
           parallel::for_each_neighbour(ranges, nr, in.x, in.y, xi.x, xi.y, R * R,
                                        [&](std::uint32_t j, double dx, double dy, double r2)

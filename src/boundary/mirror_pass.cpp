@@ -127,7 +127,7 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
 #pragma omp for schedule(dynamic, 4)
     for (int c = 0; c < ncell; ++c) {
       if (!walls.near_wall(c) || grid.cell_begin(c) == grid.cell_end(c)) continue;
-      parallel::CellRange ranges[9];
+      parallel::CellRange ranges[parallel::kMaxRanges];
       const int nr = grid.neighbour_ranges(c % nx, c / nx, ranges);
       for (std::uint32_t i = grid.cell_begin(c); i < grid.cell_end(c); ++i) {
         const kernels::Vec2 xi{in.x[i], in.y[i]};

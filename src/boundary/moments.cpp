@@ -27,7 +27,7 @@ KernelMoments kernel_moments_at(KernelKind kind, double x, double y, double h, d
       m.d0_z += ry * F * h;     // (16)/(18): dW/dz = (z - z_j) F
       m.d1_zz += -ry * ry * F;  // (x_j - x) dW/dx, so that it tends to +1
     };
-    parallel::CellRange ranges[9];
+    parallel::CellRange ranges[parallel::kMaxRanges];
     const int nr = parallel::ranges_of_point(grid, x, y, ranges);
     for (int q = 0; q < nr; ++q) {
       for (std::uint32_t j = ranges[q].begin; j < ranges[q].end; ++j) {

@@ -184,13 +184,15 @@ void FluidDecomposition::migrate(sph::FluidState& s) {
   for (auto& b : send_) b.clear();
   const std::size_t n = s.size();
   flag_.assign(n, 0);
+  bool leaving = false;
   for (std::size_t i = 0; i < n; ++i) {
     const int r = owner(s.x[i]);
     if (r == me) continue;
     flag_[i] = 1;
+    leaving = true;
     send_record(s, i, send_[r]);
   }
-  s.remove_flagged(flag_);
+  if (leaving) s.remove_flagged(flag_);
   comm_->exchange(send_, recv_, recv_counts_);
   s.n_owned = s.size();
   append_records(s, recv_);
@@ -228,8 +230,6 @@ void FluidDecomposition::attach_halo(sph::FluidState& s) {
   const std::size_t m = s.size() - n;
   halo_pos_.resize(m);
   for (std::size_t j = 0; j < m; ++j) halo_pos_[j] = static_cast<std::uint32_t>(n + j);
-  is_halo_.assign(s.size(), 0);
-  std::fill(is_halo_.begin() + static_cast<std::ptrdiff_t>(n), is_halo_.end(), 1);
 }
 
 void FluidDecomposition::after_permute(const std::vector<std::uint32_t>& order) {
@@ -240,9 +240,6 @@ void FluidDecomposition::after_permute(const std::vector<std::uint32_t>& order) 
     for (auto& i : l) i = inverse_[i];
   }
   for (auto& i : halo_pos_) i = inverse_[i];
-  flag_.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) flag_[k] = is_halo_[order[k]];
-  is_halo_.swap(flag_);
 }
 
 void FluidDecomposition::refresh_halo(std::vector<double>& field) {
@@ -259,10 +256,9 @@ void FluidDecomposition::refresh_halo(std::vector<double>& field) {
 
 void FluidDecomposition::detach_halo(sph::FluidState& s) {
   if (!active()) return;
-  s.remove_flagged(is_halo_);
+  s.resize(s.n_owned);  // the halo is [n_owned, size()) in any order
   halo_pos_.clear();
   for (auto& l : send_idx_) l.clear();
-  is_halo_.clear();
 }
 
 }  // namespace ghostfsi

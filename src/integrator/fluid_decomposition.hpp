@@ -8,10 +8,11 @@
 //   migrate -> attach_halo -> [bin + permute, after_permute] -> evaluation -> refresh_halo(rho)
 //   before the density filter -> detach_halo.
 // Between steps the state holds this rank's particles only (n_owned == size()), in cell order.
-// The halo particles are appended after the owned ones before binning; the cell grid's stable
-// sort keeps them after the owned particles of each cell, and CellGrid::cell_end then stops
-// every pass's own-particle loop before them: they are neighbours, never integrated or
-// counted, and their segment forces are not added twice.
+// The halo particles are appended after the owned ones, and binning keeps them there, sorted
+// by cell among themselves: [0, n_owned) stays the owned set, in the order of the last step
+// but for the few that changed cell, the passes' own-particle loops (CellGrid::cell_end) stop
+// before the halo, and detaching it is a truncation. Halo particles are neighbours, never
+// integrated or counted, and their segment forces are not added twice.
 #pragma once
 
 #include <array>
@@ -58,16 +59,14 @@ class FluidDecomposition {
   // Appends the other ranks' particles within one support radius of this slab; afterwards
   // s.n_owned counts this rank's particles and the rest are halo.
   void attach_halo(sph::FluidState& s);
-  // The state was reordered, new[k] = old[order[k]]: follow the halo and the send lists.
+  // The state was reordered, new[k] = old[order[k]] (owned and halo each within their own
+  // block): follow the halo and the send lists.
   void after_permute(const std::vector<std::uint32_t>& order);
   // The halo copies of `field` (a per-particle array of s) get their owners' current values.
   void refresh_halo(std::vector<double>& field);
-  // Removes the halo particles, keeping the owned ones in their order.
+  // Removes the halo particles, [n_owned, size()), keeping the owned ones in their order.
   void detach_halo(sph::FluidState& s);
   [[nodiscard]] std::size_t halo_size() const { return halo_pos_.size(); }
-  // Per particle in the current order, 1 for a halo copy: owned and halo particles interleave
-  // once the state is sorted by cell, so [0, n_owned) is not the owned set inside a step.
-  [[nodiscard]] const std::vector<std::uint8_t>& halo_flags() const { return is_halo_; }
   // Whether [a, b] lies in one slab (always, when inactive).
   [[nodiscard]] bool same_slab(double a, double b) const {
     return !active() || owner(a) == owner(b);
@@ -94,7 +93,6 @@ class FluidDecomposition {
   // Halo bookkeeping, valid from attach_halo to detach_halo (positions in the current order).
   std::vector<std::vector<std::uint32_t>> send_idx_;  // owned particles sent to each rank
   std::vector<std::uint32_t> halo_pos_;               // where each received copy sits
-  std::vector<std::uint8_t> is_halo_;
   std::vector<std::uint32_t> inverse_;
   // Reused buffers: no allocation in a step once they have grown.
   std::vector<std::vector<double>> send_;

@@ -138,25 +138,17 @@ void Simulation::check_open_boundaries_on_one_rank() {
       static_cast<std::int64_t>(comm_->max(static_cast<double>(open_.counters().next_id)));
 }
 
-// Drops the halo copies and rebins this rank's own particles, which are in cell order already
-// (so the order is the identity): the grid then fits the state again for probes and output.
+// Drops the halo copies, [n_owned, size()): the owned particles are in cell order already, so
+// the grid keeps their cells and then fits the state again for probes and output.
 void Simulation::detach_halo() {
   if (!decomp_.active()) return;
   if (has_walls_ && ghost_ws_.filter_w.size() == s_.size()) {
     // The walls' share of each particle's M0 stays aligned with the owned particles.
-    const auto& halo = decomp_.halo_flags();
-    std::size_t w = 0;
-    for (std::size_t k = 0; k < halo.size(); ++k) {
-      if (halo[k]) continue;
-      ghost_ws_.filter_w[w] = ghost_ws_.filter_w[k];
-      ghost_ws_.filter_dw[w] = ghost_ws_.filter_dw[k];
-      ++w;
-    }
-    ghost_ws_.filter_w.resize(w);
-    ghost_ws_.filter_dw.resize(w);
+    ghost_ws_.filter_w.resize(s_.n_owned);
+    ghost_ws_.filter_dw.resize(s_.n_owned);
   }
   decomp_.detach_halo(s_);
-  (void)grid_.bin(s_.x.data(), s_.y.data(), s_.size());
+  grid_.drop_halo();
 }
 
 void Simulation::setup_walls() {
@@ -295,13 +287,11 @@ void Simulation::evaluate_rates(double dt) {
 // the segments get, sum F_s, cancel; relative to sum m_i |a_i - g|. Before the buffers of open
 // boundaries replace their particles' rates.
 double Simulation::momentum_residual() const {
-  const std::size_t n = s_.size();
-  // Without the halo, whose rates are not computed here (sorted among the owned particles).
-  const std::uint8_t* halo = decomp_.active() ? decomp_.halo_flags().data() : nullptr;
+  // Without the halo, [n_owned, size()), whose rates are not computed here.
+  const std::size_t n = s_.n_owned;
   double px = 0.0, py = 0.0, scale = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : px, py, scale) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
-    if (halo != nullptr && halo[i]) continue;
     const double ax = s_.ax[i] - model_.gx, ay = s_.ay[i] - model_.gy;
     px += s_.m[i] * ax;
     py += s_.m[i] * ay;
@@ -738,7 +728,7 @@ double Simulation::zeroth_moment(std::uint32_t i) const {
   // (17): fluid neighbours and the particle itself, plus its ghosts or mirror particles
   // (summed by the wall pass at these positions).
   double m0 = sph::with_kernel(case_.fluid.kernel, model_.h, [&](const auto& k) {
-    parallel::CellRange ranges[9];
+    parallel::CellRange ranges[parallel::kMaxRanges];
     const int nr = parallel::ranges_of_point(grid_, s_.x[i], s_.y[i], ranges);
     double sum = k.w(0.0) * s_.m[i] / s_.rho[i];
     parallel::for_each_neighbour(ranges, nr, s_.x.data(), s_.y.data(), s_.x[i], s_.y[i],
@@ -779,7 +769,7 @@ double Simulation::m0_max_error_across_ranks() const {
   sph::with_kernel(case_.fluid.kernel, model_.h, [&](const auto& k) {
     const double rc2 = k.support_radius() * k.support_radius();
     for (std::size_t t = 0; t < m; ++t) {
-      parallel::CellRange ranges[9];
+      parallel::CellRange ranges[parallel::kMaxRanges];
       const int nr = parallel::ranges_of_point(grid_, all[3 * t], all[3 * t + 1], ranges);
       // r2 > 0 leaves out the particle itself, whose term the owner added.
       parallel::for_each_neighbour(ranges, nr, s_.x.data(), s_.y.data(), all[3 * t], all[3 * t + 1],

@@ -50,7 +50,7 @@ std::array<double, 4> interpolation_sums_with(const Kernel& k, const parallel::C
                                               double px, double py, const double* x,
                                               const double* y, const double* vx, const double* vy,
                                               const double* p, const double* m, const double* rho) {
-  parallel::CellRange ranges[9];
+  parallel::CellRange ranges[parallel::kMaxRanges];
   const int nr = parallel::ranges_of_point(grid, px, py, ranges);
   const double rc2 = k.support_radius() * k.support_radius();
   double sw = 0.0, su = 0.0, sv = 0.0, sp = 0.0;

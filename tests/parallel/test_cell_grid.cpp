@@ -15,6 +15,7 @@ namespace {
 using ghostfsi::parallel::CellGrid;
 using ghostfsi::parallel::CellRange;
 using ghostfsi::parallel::GridSpec;
+using ghostfsi::parallel::kMaxRanges;
 
 // Pairs (i, j) of input indices with 0 < |x_i - x_j| < rc, by the minimum-image convention.
 std::vector<std::pair<int, int>> brute_force(const std::vector<double>& x,
@@ -129,9 +130,10 @@ TEST(CellGrid, RejectsAPeriodicBoxShorterThanThreeCells) {
 
 namespace {
 
-// A rank's halo (points from n_owned on) is binned after the owned points of each cell:
-// cell_end() stops before it, cell_end_all() and the neighbour ranges include it.
-TEST(CellGrid, HaloPointsComeAfterTheOwnedOnesOfTheirCell) {
+// A rank's halo (points from n_owned on) is binned after all the owned points, by cell among
+// itself: the owned points keep [0, n_owned) and the order bin() without a halo gives them,
+// and the neighbour ranges hold each neighbour exactly once, owned or halo.
+TEST(CellGrid, HaloPointsComeAfterAllTheOwnedOnes) {
   GridSpec g;
   g.min_cell = 0.25;
   std::mt19937 rng(7);
@@ -144,24 +146,48 @@ TEST(CellGrid, HaloPointsComeAfterTheOwnedOnesOfTheirCell) {
   const std::size_t n_owned = 150;
   CellGrid grid(g);
   ASSERT_TRUE(grid.bin(x.data(), y.data(), x.size(), n_owned));
-  std::size_t owned = 0, all = 0;
-  for (int c = 0; c < grid.nx() * grid.ny(); ++c) {
-    for (auto k = grid.cell_begin(c); k < grid.cell_end(c); ++k) {
-      EXPECT_LT(grid.order()[k], n_owned);
-      ++owned;
+  CellGrid owned_only(g);
+  ASSERT_TRUE(owned_only.bin(x.data(), y.data(), n_owned));
+  const int ncell = grid.nx() * grid.ny();
+  EXPECT_EQ(grid.cell_begin(ncell), n_owned);
+  EXPECT_EQ(grid.halo_begin(0), n_owned);
+  EXPECT_EQ(grid.halo_end(ncell - 1), x.size());
+  for (std::size_t k = 0; k < n_owned; ++k) EXPECT_EQ(grid.order()[k], owned_only.order()[k]);
+  for (int c = 0; c < ncell; ++c) {
+    EXPECT_EQ(grid.cell_begin(c), owned_only.cell_begin(c));
+    for (auto k = grid.halo_begin(c); k < grid.halo_end(c); ++k) {
+      const auto i = grid.order()[k];
+      EXPECT_GE(i, n_owned);
+      EXPECT_EQ(grid.cell_y(y[i]) * grid.nx() + grid.cell_x(x[i]), c);
     }
-    for (auto k = grid.cell_end(c); k < grid.cell_end_all(c); ++k) {
-      EXPECT_GE(grid.order()[k], n_owned);
-    }
-    all += grid.cell_end_all(c) - grid.cell_begin(c);
   }
-  EXPECT_EQ(owned, n_owned);
-  EXPECT_EQ(all, x.size());
-  // Without a halo both ends are the same, and the order is that of bin() without n_owned.
-  CellGrid plain(g);
-  ASSERT_TRUE(plain.bin(x.data(), y.data(), x.size()));
-  for (int c = 0; c < plain.nx() * plain.ny(); ++c)
-    EXPECT_EQ(plain.cell_end(c), plain.cell_end_all(c));
+  // Every cell's ranges cover its 3 x 3 block's points, owned and halo, each once.
+  for (int c = 0; c < ncell; ++c) {
+    const int ix = c % grid.nx(), iy = c / grid.nx();
+    CellRange ranges[kMaxRanges];
+    const int nr = grid.neighbour_ranges(ix, iy, ranges);
+    std::vector<int> seen(x.size(), 0);
+    for (int r = 0; r < nr; ++r) {
+      for (auto k = ranges[r].begin; k < ranges[r].end; ++k) ++seen[grid.order()[k]];
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const bool near =
+          std::abs(grid.cell_x(x[i]) - ix) <= 1 && std::abs(grid.cell_y(y[i]) - iy) <= 1;
+      EXPECT_EQ(seen[i], near ? 1 : 0) << "point " << i << " around cell " << c;
+    }
+  }
+  // Dropping the halo leaves the grid of the owned points alone.
+  grid.drop_halo();
+  for (int c = 0; c < ncell; ++c) {
+    EXPECT_EQ(grid.halo_begin(c), grid.halo_end(c));
+    CellRange a[kMaxRanges], b[kMaxRanges];
+    const int na = grid.neighbour_ranges(c % grid.nx(), c / grid.nx(), a);
+    ASSERT_EQ(na, owned_only.neighbour_ranges(c % grid.nx(), c / grid.nx(), b));
+    for (int r = 0; r < na; ++r) {
+      EXPECT_EQ(a[r].begin, b[r].begin);
+      EXPECT_EQ(a[r].end, b[r].end);
+    }
+  }
 }
 
 }  // namespace

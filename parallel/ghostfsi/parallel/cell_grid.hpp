@@ -22,6 +22,8 @@ struct CellRange {
   std::uint32_t begin, end;
   double shift_x, shift_y;
 };
+// 3 x 3 cells, each at most one range of owned points and one of halo points.
+inline constexpr int kMaxRanges = 18;
 
 class CellGrid {
  public:
@@ -31,11 +33,15 @@ class CellGrid {
   // Bins n points; afterwards order()[k] is the index (in the input) of the k-th sorted point.
   // Returns false (and bins nothing) if a point lies outside a non-periodic box.
   // Points from n_owned on are a rank's halo (copies of other ranks' particles, MPI builds):
-  // binned and seen by the neighbour ranges like the others, but the stable sort puts them
-  // after the owned points of their cell and cell_end() stops before them, so the passes,
-  // which loop over [cell_begin, cell_end), compute and count owned particles only.
+  // they are sorted by cell among themselves after all the owned points, so the owned points
+  // keep [0, n_owned) and their order from step to step (the reorder then copies only the few
+  // that changed cell). The neighbour ranges see a cell's halo points as ranges of their own;
+  // the passes, which loop over [cell_begin, cell_end), compute and count owned points only.
   bool bin(const double* x, const double* y, std::size_t n) { return bin(x, y, n, n); }
   bool bin(const double* x, const double* y, std::size_t n, std::size_t n_owned);
+  // Forgets the halo points (the state dropped them), keeping the owned points' cells; the
+  // order becomes the identity, which is what the sorted state is.
+  void drop_halo();
 
   [[nodiscard]] const std::vector<std::uint32_t>& order() const { return order_; }
   [[nodiscard]] int nx() const { return nx_; }
@@ -47,13 +53,16 @@ class CellGrid {
 
   [[nodiscard]] int cell_x(double x) const;
   [[nodiscard]] int cell_y(double y) const;
+  // The cell's owned points.
   [[nodiscard]] std::uint32_t cell_begin(int c) const { return start_[c]; }
-  // End of the cell's owned points; the same as cell_end_all() without a halo.
-  [[nodiscard]] std::uint32_t cell_end(int c) const { return owned_end_[c]; }
-  [[nodiscard]] std::uint32_t cell_end_all(int c) const { return start_[c + 1]; }
+  [[nodiscard]] std::uint32_t cell_end(int c) const { return start_[c + 1]; }
+  // The cell's halo points (none on one rank).
+  [[nodiscard]] std::uint32_t halo_begin(int c) const { return halo_start_[c]; }
+  [[nodiscard]] std::uint32_t halo_end(int c) const { return halo_start_[c + 1]; }
 
-  // The neighbour ranges of cell (ix, iy): at most 9, written to out; returns how many.
-  // Cells of one row that need no wrap are merged into one range (sorted row-major).
+  // The neighbour ranges of cell (ix, iy): at most kMaxRanges, written to out; returns how
+  // many. Cells of one row that need no wrap are merged into one range (sorted row-major);
+  // with a halo, its points in those cells follow as ranges of their own, empty ones left out.
   int neighbour_ranges(int ix, int iy, CellRange* out) const;
 
   // The (at most 9) cells around (ix, iy), each with the periodic shift of what it holds.
@@ -67,8 +76,9 @@ class CellGrid {
   GridSpec spec_{};
   int nx_ = 0, ny_ = 0;
   double cx_ = 0.0, cy_ = 0.0, inv_cx_ = 0.0, inv_cy_ = 0.0;
-  std::vector<std::uint32_t> start_;      // nx*ny + 1 offsets into the sorted order
-  std::vector<std::uint32_t> owned_end_;  // per cell: end of its owned points
+  std::vector<std::uint32_t> start_;       // nx*ny + 1 offsets of the owned points
+  std::vector<std::uint32_t> halo_start_;  // nx*ny + 1 offsets of the halo points, from n_owned
+  bool has_halo_ = false;
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> cell_of_;
   std::vector<std::uint32_t> fill_;

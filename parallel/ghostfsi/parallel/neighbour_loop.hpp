@@ -86,7 +86,7 @@ inline void for_each_particle_by_cell(const CellGrid& grid, Particle&& particle)
       const std::uint32_t cb = grid.cell_begin(c);
       const std::uint32_t ce = grid.cell_end(c);
       if (cb == ce) continue;
-      CellRange ranges[9];
+      CellRange ranges[kMaxRanges];
       const int nr = grid.neighbour_ranges(c % nx, c / nx, ranges);
       for (std::uint32_t i = cb; i < ce; ++i) particle(i, ranges, nr);
     }
