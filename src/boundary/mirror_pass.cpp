@@ -27,7 +27,7 @@ void boundary_tangents(const kernels::CandidateList& cands, TangentList& out, in
     if (found < 0) {
       found = out.size();
       // Cannot fail: there are no more tangents than candidates, and both lists hold as many.
-      (void)out.push({a, n});
+      (void)out.push({a, n, 0.5 * (a + cands[s].b)});
     }
     tangent_of[s] = found;
   }
@@ -68,9 +68,26 @@ MirrorImage owned_by(const kernels::CandidateList& cands, int s, kernels::Vec2 x
 
 }  // namespace
 
+bool hidden(const WallsAround& walls, kernels::Vec2 xi, kernels::Vec2 x) {
+  // Unlike the fluid pass's proper crossing, a line through a vertex counts as crossing: the
+  // reflection of a lattice row lands exactly there (the flat-wall test).
+  for (int s = 0; s < walls.n; ++s) {
+    const kernels::GhostSegment& g = walls.segs[s];
+    const kernels::Vec2 ab = g.b - g.a;
+    const double d1 = kernels::cross(ab, xi - g.a);
+    const double d2 = kernels::cross(ab, x - g.a);
+    if (!((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))) continue;
+    const kernels::Vec2 pq = x - xi;
+    const double d3 = kernels::cross(pq, g.a - xi);
+    const double d4 = kernels::cross(pq, g.b - xi);
+    if ((d3 >= 0.0 && d4 <= 0.0) || (d3 <= 0.0 && d4 >= 0.0)) return true;
+  }
+  return false;
+}
+
 bool mirror_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
                   const kernels::CandidateList& cands, const TangentList& tangents,
-                  const int* tangent_of, int t, MirrorImage& out) {
+                  const int* tangent_of, int t, const WallsAround& walls, MirrorImage& out) {
   const Tangent& T = tangents[t];
   const double dj = kernels::dot(T.n, xj - T.a);
   if (dj <= 0.0) return false;  // a source on or behind the line has no image across it
@@ -78,15 +95,18 @@ bool mirror_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
   if (kernels::norm2(xi - xm) >= R2) return false;
   const int s = nearest_candidate(cands, xm);
   if (tangent_of[s] != t) return false;  // that region belongs to another tangent
+  if (!hidden(walls, xi, xm)) return false;
   out = owned_by(cands, s, xm);
   return true;
 }
 
 bool corner_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
                   const kernels::CandidateList& cands, const TangentList& tangents, int t1, int t2,
-                  MirrorImage& out) {
+                  const WallsAround& walls, MirrorImage& out) {
   const Tangent& T1 = tangents[t1];
   const Tangent& T2 = tangents[t2];
+  if (kernels::dot(T2.n, T1.mid - T2.a) <= 0.0 || kernels::dot(T1.n, T2.mid - T1.a) <= 0.0)
+    return false;  // not a concave corner
   if (kernels::dot(T1.n, xj - T1.a) <= 0.0 || kernels::dot(T2.n, xj - T2.a) <= 0.0) return false;
   const kernels::Vec2 xm = reflect(T2, reflect(T1, xj));
   if (kernels::norm2(xi - xm) >= R2) return false;
@@ -95,6 +115,7 @@ bool corner_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
   for (int s = 0; s < cands.size(); ++s) {
     if (directly_behind(cands[s], xm)) return false;
   }
+  if (!hidden(walls, xi, xm)) return false;
   out = owned_by(cands, nearest_candidate(cands, xm), xm);
   return true;
 }
@@ -123,12 +144,22 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
     kernels::CandidateList cands;
     TangentList tangents;
     int tangent_of[kernels::kMaxCandidates];
+    kernels::GhostSegment around[WallSegments::kMaxAround];
     detail::SegmentAccelerations acc;
 #pragma omp for schedule(dynamic, 4)
     for (int c = 0; c < ncell; ++c) {
       if (!walls.near_wall(c) || grid.cell_begin(c) == grid.cell_end(c)) continue;
       parallel::CellRange ranges[parallel::kMaxRanges];
       const int nr = grid.neighbour_ranges(c % nx, c / nx, ranges);
+      // Every image lies within R of its particle, so inside these cells (cell size >= R).
+      const WallsAround walls_around{
+          around, walls.segments_around(grid, c % nx, c / nx, around, WallSegments::kMaxAround)};
+      if (walls_around.n < 0) {
+        failed_id[tid] = ids[grid.cell_begin(c)];
+        failure[tid] = fmt::format("more than {} wall segments around cell ({}, {})",
+                                   WallSegments::kMaxAround, c % nx, c / nx);
+        continue;
+      }
       for (std::uint32_t i = grid.cell_begin(c); i < grid.cell_end(c); ++i) {
         const kernels::Vec2 xi{in.x[i], in.y[i]};
         if (!walls.gather(grid, c % nx, c / nx, xi, R, cands)) {
@@ -174,7 +205,7 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
         auto mirror_source = [&](std::uint32_t j, kernels::Vec2 xj) GHOSTFSI_INLINE_LAMBDA {
           MirrorImage im;
           for (int t = 0; t < tangents.size(); ++t) {
-            if (mirror_image(xi, xj, R2, cands, tangents, tangent_of, t, im)) {
+            if (mirror_image(xi, xj, R2, cands, tangents, tangent_of, t, walls_around, im)) {
               add_image(j, xj, im, tangents[t].n, {0.0, 0.0});
             }
           }
@@ -182,7 +213,7 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           // pair of tangents; free slip there reverses the velocity normal to both walls.
           for (int t1 = 0; t1 < tangents.size(); ++t1) {
             for (int t2 = t1 + 1; t2 < tangents.size(); ++t2) {
-              if (!corner_image(xi, xj, R2, cands, tangents, t1, t2, im)) continue;
+              if (!corner_image(xi, xj, R2, cands, tangents, t1, t2, walls_around, im)) continue;
               add_image(j, xj, im, tangents[t1].n, tangents[t2].n);
             }
           }
@@ -191,7 +222,9 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
         parallel::for_each_neighbour(ranges, nr, in.x, in.y, xi.x, xi.y, R2,
                                      [&](std::uint32_t j, double dx, double dy, double)
                                          GHOSTFSI_INLINE_LAMBDA {
-                                           mirror_source(j, {xi.x - dx, xi.y - dy});
+                                           const kernels::Vec2 xj{xi.x - dx, xi.y - dy};
+                                           if (hidden(walls_around, xi, xj)) return;
+                                           mirror_source(j, xj);
                                          });
         detail::finish_near_wall_particle<Viscous, Shift>(
             i, cands, acc, in.m[i], pi.rho, sums, Shift ? gin.shift_factor[i] : 0.0, out, tid, ws);

@@ -1,12 +1,12 @@
 // The mirror particle pass, after the multiple boundary tangent (MBT) method of Yildiz, Rook &
 // Suleman (2009), the baseline Long et al. (2017) compare with in sections 7.1-7.2, on the same
 // wall segments as the ghost pass: for every fluid particle i near a wall, the boundary tangent
-// lines of its candidate segments (19); i and its fluid neighbours are mirrored across them, and
-// each image beyond the wall inside i's support is a mirror particle with its source's mass,
-// density and pressure (hydrostatically corrected, (28)-(29)) and the wall's velocity condition.
-// The mirror particles enter continuity (6), momentum (7)-(9), displacement (12) and the
-// density-correction sums exactly as ghosts do (boundary_particle.hpp), and the force of each
-// goes, with the opposite sign, to the segment it lies behind (26)-(27).
+// lines of its candidate segments (19); i and the fluid neighbours it sees are mirrored across
+// them, and each image hidden by the walls inside i's support is a mirror particle with its
+// source's mass, density and pressure (hydrostatically corrected, (28)-(29)) and the wall's
+// velocity condition. The mirror particles enter continuity (6), momentum (7)-(9), displacement
+// (12) and the density-correction sums exactly as ghosts do (boundary_particle.hpp), and the force
+// of each goes, with the opposite sign, to the segment it lies behind (26)-(27).
 //
 // Taken from Yildiz et al.: mirroring of the fluid particles in the support of i across the
 // tangent of the boundary at its closest point, several tangents where i sees a corner, mirror
@@ -18,9 +18,16 @@
 //    a piecewise version of the tangent at the closest point.
 //  - i itself is one of its sources: its own image is its nearest mirror particle.
 //  - An image is kept only if the candidate segment nearest to it lies on the tangent that made
-//    it (it is then behind that segment). This partitions the region beyond the walls among the
-//    tangents, so no region is represented twice: at a convex corner, where the half-planes
-//    beyond two tangents overlap, each image counts only on its own side of the bisector.
+//    it. This partitions the region beyond the walls among the tangents, so no region is
+//    represented twice: at a convex corner, where the half-planes beyond two tangents overlap,
+//    each image counts only on its own side of the bisector.
+//  - Only sources i sees (the fluid pass's line of sight), and only images the walls hide from
+//    i, which is where its support is truncated. Behind a tangent's line is not enough on a
+//    curved polyline: past the end of its segment the line runs on into the fluid around a
+//    round nose, and a source on the far side of the nose reflected into the fluid i sees
+//    (the test counts 1492 such images around circles of r = dx / 2 and 1.5 dx; the airfoil
+//    blew up at its leading edge at once). Behind a thin plate, the images of i's own side land
+//    beyond the far face, hidden from i, and are kept.
 //  - At a concave corner the gap beyond both walls that no single image reaches (the diagonal
 //    quadrant of a tank corner) is filled by double reflection across the two tangents, one
 //    order per pair, only where the double image lies behind neither segment's own extent.
@@ -35,14 +42,27 @@
 
 namespace ghostfsi::boundary {
 
-// A boundary tangent line: a point on it and the unit normal into the fluid.
+// A boundary tangent line: a point on it, the unit normal into the fluid, and the midpoint of
+// the first candidate on it (which side of another line the wall itself lies on).
 struct Tangent {
-  kernels::Vec2 a, n;
+  kernels::Vec2 a, n, mid;
 };
 using TangentList = kernels::FixedList<Tangent, kernels::kMaxCandidates>;
 
 // The distinct lines of the candidates; tangent_of[s] is candidate s's line in `out`.
 void boundary_tangents(const kernels::CandidateList& cands, TangentList& out, int* tangent_of);
+
+// The wetted segments around particle i, whichever way they face (WallSegments::
+// segments_around): what hides a point from i, which the candidates alone cannot tell, since
+// those are only the segments that face i.
+struct WallsAround {
+  const kernels::GhostSegment* segs;
+  int n;
+};
+
+// True if the walls hide x from x_i: the line between them properly crosses a segment, as a
+// fluid pair is cut in the fluid pass (line_of_sight.hpp).
+bool hidden(const WallsAround& walls, kernels::Vec2 xi, kernels::Vec2 x);
 
 // A mirror particle's place: position, the candidate it lies behind, its foot on it in [0, 1].
 struct MirrorImage {
@@ -52,19 +72,21 @@ struct MirrorImage {
 };
 
 // The image of source x_j across tangent `t` if it is one of i's mirror particles: x_j on the
-// fluid side, the image inside the support (|x_i - image|^2 < R2), and the candidate nearest
-// the image on tangent t.
+// fluid side, the image inside the support (|x_i - image|^2 < R2), the candidate nearest the
+// image on tangent t, and the image hidden from x_i by the walls.
 bool mirror_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
                   const kernels::CandidateList& cands, const TangentList& tangents,
-                  const int* tangent_of, int t, MirrorImage& out);
+                  const int* tangent_of, int t, const WallsAround& walls, MirrorImage& out);
 
 // The double image of x_j across tangents t1 then t2 if it is one of i's mirror particles at
-// a concave corner: x_j in front of both lines, the image behind both, inside the support, and
-// behind no candidate within its extent (where single images already are). Its force goes to
-// the candidate nearest to it.
+// a concave corner (each tangent's wall in front of the other's line: never on a convex body,
+// whose every segment lies behind every other's line, so a round nose gets no double images
+// flooding its inside): x_j in front of both lines, the image behind both, inside the support, and
+// behind no candidate within its extent (where single images already are), and hidden from
+// x_i. Its force goes to the candidate nearest to it.
 bool corner_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
                   const kernels::CandidateList& cands, const TangentList& tangents, int t1, int t2,
-                  MirrorImage& out);
+                  const WallsAround& walls, MirrorImage& out);
 
 // Adds the mirror particles' terms to out (rates and displacement) and fills ws.seg_fx/fy and
 // the density-correction sums, as ghost_pass does; ws.ghosts_made counts mirror particles.

@@ -16,6 +16,7 @@ namespace {
 using namespace ghostfsi::kernels;
 using ghostfsi::boundary::boundary_tangents;
 using ghostfsi::boundary::corner_image;
+using ghostfsi::boundary::hidden;
 using ghostfsi::boundary::mirror_image;
 using ghostfsi::boundary::MirrorImage;
 using ghostfsi::boundary::TangentList;
@@ -64,15 +65,18 @@ Mirrors mirrors_of(Vec2 xi, const std::vector<Vec2>& fluid, const std::vector<Gh
   TangentList tangents;
   int tangent_of[kMaxCandidates];
   boundary_tangents(m.cands, tangents, tangent_of);
+  const ghostfsi::boundary::WallsAround around{w.data(), static_cast<int>(w.size())};
   for (const Vec2& xj : fluid) {
-    if (norm2(xj - xi) >= R * R) continue;
+    if (norm2(xj - xi) >= R * R || hidden(around, xi, xj)) continue;  // as the pass
     MirrorImage im;
     for (int t = 0; t < tangents.size(); ++t) {
-      if (mirror_image(xi, xj, R * R, m.cands, tangents, tangent_of, t, im)) m.images.push_back(im);
+      if (mirror_image(xi, xj, R * R, m.cands, tangents, tangent_of, t, around, im))
+        m.images.push_back(im);
     }
     for (int t1 = 0; t1 < tangents.size(); ++t1) {
       for (int t2 = t1 + 1; t2 < tangents.size(); ++t2) {
-        if (corner_image(xi, xj, R * R, m.cands, tangents, t1, t2, im)) m.images.push_back(im);
+        if (corner_image(xi, xj, R * R, m.cands, tangents, t1, t2, around, im))
+          m.images.push_back(im);
       }
     }
   }
@@ -188,6 +192,51 @@ TEST(MirrorParticles, TankCornerIsFilledOnceByDoubleReflection) {
   EXPECT_TRUE(same_points(expected, got));
   const auto full = lattice(-20, 20, [](Vec2) { return true; });
   EXPECT_NEAR(m0(xi, fluid, m), m0(xi, full, Mirrors{}), 1e-14);
+}
+
+// A round nose of many short segments, like the airfoil's leading edge: every tangent's line
+// runs on past the nose, and a source reflected across one of them could land in the fluid
+// the particle sees. Every image must lie where the walls hide it from the particle, and as a
+// convex body has no concave corner, no image may come from a double reflection.
+TEST(MirrorParticles, RoundNoseImagesStayHiddenFromTheParticle) {
+  const Vec2 c{0.0, 0.0};
+  const double R = CubicSpline(kH).support_radius();
+  for (const double r : {0.5 * kDx, 1.5 * kDx}) {
+    // Counter-clockwise, so the fluid (on the right of each segment) is outside; dx / 5 long.
+    const int n = static_cast<int>(std::ceil(2.0 * M_PI * r / (0.2 * kDx)));
+    std::vector<Vec2> pts;
+    for (int k = 0; k <= n; ++k) {
+      const double a = 2.0 * M_PI * k / n;
+      pts.push_back(c + r * Vec2{std::cos(a), std::sin(a)});
+    }
+    const auto body = chain(pts, 1.0);  // one segment per polygon side
+    const ghostfsi::boundary::WallsAround around{body.data(), static_cast<int>(body.size())};
+    const auto fluid = lattice(-20, 20, [&](Vec2 x) { return norm(x - c) > r; });
+    int images = 0, doubles = 0;
+    for (const Vec2& xi : fluid) {
+      if (norm(xi - c) > r + 1.0 * kDx) continue;
+      const Mirrors m = mirrors_of(xi, fluid, body);
+      for (const auto& im : m.images) {
+        EXPECT_TRUE(hidden(around, xi, im.x))
+            << "image at (" << im.x.x << ", " << im.x.y << ") seen from (" << xi.x << ", " << xi.y
+            << "), r = " << r;
+        ++images;
+      }
+      TangentList tangents;
+      int tangent_of[kMaxCandidates];
+      boundary_tangents(m.cands, tangents, tangent_of);
+      for (const Vec2& xj : fluid) {
+        if (norm2(xj - xi) >= R * R) continue;
+        MirrorImage im;
+        for (int t1 = 0; t1 < tangents.size(); ++t1) {
+          for (int t2 = t1 + 1; t2 < tangents.size(); ++t2)
+            doubles += corner_image(xi, xj, R * R, m.cands, tangents, t1, t2, around, im);
+        }
+      }
+    }
+    EXPECT_GT(images, 0);
+    EXPECT_EQ(doubles, 0) << "r = " << r;
+  }
 }
 
 }  // namespace
