@@ -11,25 +11,60 @@
 
 namespace ghostfsi::boundary {
 
-void boundary_tangents(const kernels::CandidateList& cands, TangentList& out, int* tangent_of) {
+void boundary_tangents(const kernels::CandidateList& cands, kernels::Vec2 xi, TangentList& out,
+                       int* tangent_of) {
+  // Faces by union-find over the candidates: collinear ones, and neighbours at a vertex that
+  // turn by less than the corner angle.
+  int face[kernels::kMaxCandidates];
+  auto root = [&face](int s) {
+    while (face[s] != s) s = face[s] = face[face[s]];
+    return s;
+  };
+  const int n = cands.size();
+  for (int s = 0; s < n; ++s) face[s] = s;
+  for (int s = 0; s < n; ++s) {
+    const kernels::GhostSegment& g = cands[s];
+    const kernels::Vec2 ns = kernels::fluid_normal(g);
+    const double len2 = kernels::norm2(g.b - g.a);
+    for (int q = s + 1; q < n; ++q) {
+      const kernels::GhostSegment& h = cands[q];
+      const kernels::Vec2 nq = kernels::fluid_normal(h);
+      // Collinear within round-off of the node coordinates: one line, one set of images.
+      const bool collinear = kernels::dot(ns, nq) > 0.0 &&
+                             std::abs(kernels::cross(ns, nq)) < 1e-9 &&
+                             std::abs(kernels::dot(ns, h.a - g.a)) < 1e-9 * std::sqrt(len2);
+      const bool smooth =
+          kernels::dot(ns, nq) > kCornerCos &&
+          (kernels::norm2(g.b - h.a) <= 1e-18 * len2 || kernels::norm2(h.b - g.a) <= 1e-18 * len2);
+      if (collinear || smooth) face[root(q)] = root(s);
+    }
+  }
+  // One tangent per face, in the order of the faces' first candidates: the line of its
+  // candidate nearest to x_i, the tangent at the closest point.
   out.clear();
-  for (int s = 0; s < cands.size(); ++s) {
-    const kernels::Vec2 n = kernels::fluid_normal(cands[s]);
-    const kernels::Vec2 a = cands[s].a;
-    // Collinear within round-off of the node coordinates: one line, one set of images.
-    const double tol = 1e-9 * kernels::norm(cands[s].b - a);
-    int found = -1;
-    for (int t = 0; t < out.size() && found < 0; ++t) {
-      const bool parallel_same_side =
-          kernels::dot(out[t].n, n) > 0.0 && std::abs(kernels::cross(out[t].n, n)) < 1e-9;
-      if (parallel_same_side && std::abs(kernels::dot(out[t].n, a - out[t].a)) < tol) found = t;
-    }
-    if (found < 0) {
-      found = out.size();
+  int tangent_of_root[kernels::kMaxCandidates];
+  int nearest_of_root[kernels::kMaxCandidates];
+  double nearest_d[kernels::kMaxCandidates];
+  for (int s = 0; s < n; ++s) tangent_of_root[s] = -1;
+  for (int s = 0; s < n; ++s) {
+    const int r = root(s);
+    const double d = kernels::distance_to_segment(cands[s], xi);
+    if (tangent_of_root[r] < 0) {
+      tangent_of_root[r] = out.size();
       // Cannot fail: there are no more tangents than candidates, and both lists hold as many.
-      (void)out.push({a, n, 0.5 * (a + cands[s].b)});
+      (void)out.push({});
+      nearest_of_root[r] = s;
+      nearest_d[r] = d;
+    } else if (d < nearest_d[r]) {
+      nearest_of_root[r] = s;
+      nearest_d[r] = d;
     }
-    tangent_of[s] = found;
+    tangent_of[s] = tangent_of_root[r];
+  }
+  for (int s = 0; s < n; ++s) {
+    if (root(s) != s) continue;
+    const kernels::GhostSegment& g = cands[nearest_of_root[s]];
+    out[tangent_of_root[s]] = {g.a, kernels::fluid_normal(g), 0.5 * (g.a + g.b)};
   }
 }
 
@@ -85,6 +120,22 @@ bool hidden(const WallsAround& walls, kernels::Vec2 xi, kernels::Vec2 x) {
   return false;
 }
 
+void keep_visible_candidates(const WallsAround& walls, kernels::Vec2 xi,
+                             kernels::CandidateList& cands) {
+  int kept = 0;
+  for (int s = 0; s < cands.size(); ++s) {
+    const kernels::GhostSegment& g = cands[s];
+    const kernels::Vec2 d = g.b - g.a;
+    double u = kernels::dot(xi - g.a, d) / kernels::norm2(d);
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    // Pulled a hair towards x_i, so that neither the segment itself nor its neighbours at a
+    // vertex count as crossing the line to it through round-off.
+    const kernels::Vec2 foot = g.a + u * d;
+    if (!hidden(walls, xi, foot + 1e-6 * (xi - foot))) cands[kept++] = g;
+  }
+  cands.resize_down(kept);
+}
+
 bool mirror_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
                   const kernels::CandidateList& cands, const TangentList& tangents,
                   const int* tangent_of, int t, const WallsAround& walls, MirrorImage& out) {
@@ -101,8 +152,9 @@ bool mirror_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
 }
 
 bool corner_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
-                  const kernels::CandidateList& cands, const TangentList& tangents, int t1, int t2,
-                  const WallsAround& walls, MirrorImage& out) {
+                  const kernels::CandidateList& cands, const TangentList& tangents,
+                  const int* tangent_of, int t1, int t2, const WallsAround& walls,
+                  MirrorImage& out) {
   const Tangent& T1 = tangents[t1];
   const Tangent& T2 = tangents[t2];
   if (kernels::dot(T2.n, T1.mid - T2.a) <= 0.0 || kernels::dot(T1.n, T2.mid - T1.a) <= 0.0)
@@ -111,6 +163,24 @@ bool corner_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
   const kernels::Vec2 xm = reflect(T2, reflect(T1, xj));
   if (kernels::norm2(xi - xm) >= R2) return false;
   if (kernels::dot(T1.n, xm - T1.a) >= 0.0 || kernels::dot(T2.n, xm - T2.a) >= 0.0) return false;
+  // The corner is a vertex where a candidate of one line ends and one of the other begins, and
+  // the image lies in the gap behind it: past the end of the first, before the start of the
+  // second. Two lines of a gently concave curve that do not meet at a vertex have no gap of
+  // their own, and past the curve's end (a trailing edge) both lines' half-planes overlap.
+  bool in_gap = false;
+  for (int e = 0; e < cands.size() && !in_gap; ++e) {
+    if (tangent_of[e] != t1 && tangent_of[e] != t2) continue;
+    const kernels::GhostSegment& se = cands[e];
+    const double tol2 = 1e-18 * kernels::norm2(se.b - se.a);
+    for (int f = 0; f < cands.size() && !in_gap; ++f) {
+      if (tangent_of[f] == tangent_of[e] || (tangent_of[f] != t1 && tangent_of[f] != t2)) continue;
+      const kernels::GhostSegment& sf = cands[f];
+      if (kernels::norm2(se.b - sf.a) > tol2) continue;
+      const kernels::Vec2 de = se.b - se.a, df = sf.b - sf.a;
+      in_gap = kernels::dot(xm - se.b, de) > 0.0 && kernels::dot(xm - sf.a, df) < 0.0;
+    }
+  }
+  if (!in_gap) return false;
   // Only the gap that no single image reaches: not behind any segment's own extent.
   for (int s = 0; s < cands.size(); ++s) {
     if (directly_behind(cands[s], xm)) return false;
@@ -169,9 +239,10 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                                      xi.x, xi.y);
           continue;
         }
+        keep_visible_candidates(walls_around, xi, cands);
         if (cands.empty()) continue;
         ++near;
-        boundary_tangents(cands, tangents, tangent_of);
+        boundary_tangents(cands, xi, tangents, tangent_of);
         acc.clear(cands.size());
         const detail::NearWallParticle pi{xi,       {in.vx[i], in.vy[i]}, in.rho[i],
                                           gin.p[i], in.p_over_rho2[i],    in.inv_rho[i]};
@@ -213,7 +284,8 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           // pair of tangents; free slip there reverses the velocity normal to both walls.
           for (int t1 = 0; t1 < tangents.size(); ++t1) {
             for (int t2 = t1 + 1; t2 < tangents.size(); ++t2) {
-              if (!corner_image(xi, xj, R2, cands, tangents, t1, t2, walls_around, im)) continue;
+              if (!corner_image(xi, xj, R2, cands, tangents, tangent_of, t1, t2, walls_around, im))
+                continue;
               add_image(j, xj, im, tangents[t1].n, tangents[t2].n);
             }
           }

@@ -17,6 +17,7 @@ using namespace ghostfsi::kernels;
 using ghostfsi::boundary::boundary_tangents;
 using ghostfsi::boundary::corner_image;
 using ghostfsi::boundary::hidden;
+using ghostfsi::boundary::keep_visible_candidates;
 using ghostfsi::boundary::mirror_image;
 using ghostfsi::boundary::MirrorImage;
 using ghostfsi::boundary::TangentList;
@@ -62,10 +63,11 @@ Mirrors mirrors_of(Vec2 xi, const std::vector<Vec2>& fluid, const std::vector<Gh
   Mirrors m;
   EXPECT_EQ(select_candidates(w.data(), static_cast<int>(w.size()), xi, R, m.cands),
             GhostStatus::ok);
+  const ghostfsi::boundary::WallsAround around{w.data(), static_cast<int>(w.size())};
+  keep_visible_candidates(around, xi, m.cands);  // as the pass
   TangentList tangents;
   int tangent_of[kMaxCandidates];
-  boundary_tangents(m.cands, tangents, tangent_of);
-  const ghostfsi::boundary::WallsAround around{w.data(), static_cast<int>(w.size())};
+  boundary_tangents(m.cands, xi, tangents, tangent_of);
   for (const Vec2& xj : fluid) {
     if (norm2(xj - xi) >= R * R || hidden(around, xi, xj)) continue;  // as the pass
     MirrorImage im;
@@ -75,7 +77,7 @@ Mirrors mirrors_of(Vec2 xi, const std::vector<Vec2>& fluid, const std::vector<Gh
     }
     for (int t1 = 0; t1 < tangents.size(); ++t1) {
       for (int t2 = t1 + 1; t2 < tangents.size(); ++t2) {
-        if (corner_image(xi, xj, R * R, m.cands, tangents, t1, t2, around, im))
+        if (corner_image(xi, xj, R * R, m.cands, tangents, tangent_of, t1, t2, around, im))
           m.images.push_back(im);
       }
     }
@@ -104,7 +106,7 @@ TEST(MirrorParticles, FlatWallGivesExactlyTheReflectedNeighbours) {
     const Mirrors m = mirrors_of(xi, fluid, floor);
     TangentList tangents;
     int tangent_of[kMaxCandidates];
-    boundary_tangents(m.cands, tangents, tangent_of);
+    boundary_tangents(m.cands, xi, tangents, tangent_of);
     EXPECT_EQ(tangents.size(), 1) << "one flat wall, one tangent";
     std::vector<Vec2> expected, got;
     for (const Vec2& xj : fluid) {
@@ -171,7 +173,7 @@ TEST(MirrorParticles, TankCornerIsFilledOnceByDoubleReflection) {
   const Mirrors m = mirrors_of(xi, fluid, tank);
   TangentList tangents;
   int tangent_of[kMaxCandidates];
-  boundary_tangents(m.cands, tangents, tangent_of);
+  boundary_tangents(m.cands, xi, tangents, tangent_of);
   EXPECT_EQ(tangents.size(), 2);
   int left = 0, bottom = 0, diagonal = 0;
   std::vector<Vec2> got, expected;
@@ -224,19 +226,57 @@ TEST(MirrorParticles, RoundNoseImagesStayHiddenFromTheParticle) {
       }
       TangentList tangents;
       int tangent_of[kMaxCandidates];
-      boundary_tangents(m.cands, tangents, tangent_of);
+      boundary_tangents(m.cands, xi, tangents, tangent_of);
       for (const Vec2& xj : fluid) {
         if (norm2(xj - xi) >= R * R) continue;
         MirrorImage im;
         for (int t1 = 0; t1 < tangents.size(); ++t1) {
           for (int t2 = t1 + 1; t2 < tangents.size(); ++t2)
-            doubles += corner_image(xi, xj, R * R, m.cands, tangents, t1, t2, around, im);
+            doubles +=
+                corner_image(xi, xj, R * R, m.cands, tangents, tangent_of, t1, t2, around, im);
         }
       }
     }
     EXPECT_GT(images, 0);
     EXPECT_EQ(doubles, 0) << "r = " << r;
   }
+}
+
+// The tip of a 20 degree wedge (the airfoil's trailing edge): below the tip, a particle is in
+// front of the upper face's line without seeing that face. No tangent may come from a face the
+// particle does not see, and every image's segment is one it sees.
+TEST(MirrorParticles, WedgeTipGivesNoTangentOfTheHiddenFace) {
+  const double half = 10.0 * M_PI / 180.0;
+  const Vec2 tip{0.0, 0.0};
+  const Vec2 up{-2.0 * std::cos(half), 2.0 * std::sin(half)};
+  const Vec2 down{-2.0 * std::cos(half), -2.0 * std::sin(half)};
+  // Fluid on the right of each segment: the upper face towards the tip, the lower away from it.
+  auto body = chain({up, tip}, 0.2 * kDx);
+  for (const auto& g : chain({tip, down}, 0.2 * kDx)) body.push_back(g);
+  for (std::size_t k = 0; k < body.size(); ++k) body[k].id = static_cast<std::int32_t>(k);
+  const ghostfsi::boundary::WallsAround around{body.data(), static_cast<int>(body.size())};
+  auto inside = [&](Vec2 x) {  // behind both faces' lines and left of the tip
+    return x.x < 0.0 && std::abs(x.y) < -x.x * std::tan(half);
+  };
+  const auto fluid = lattice(-20, 20, [&](Vec2 x) { return !inside(x); });
+  const double R = CubicSpline(kH).support_radius();
+  int checked = 0;
+  for (const Vec2& xi : fluid) {
+    if (norm(xi - tip) > R || xi.x > 0.5 * R) continue;
+    CandidateList all;
+    ASSERT_EQ(select_candidates(body.data(), static_cast<int>(body.size()), xi, R, all),
+              GhostStatus::ok);
+    const Mirrors m = mirrors_of(xi, fluid, body);
+    for (int s = 0; s < m.cands.size(); ++s) {
+      const GhostSegment& g = m.cands[s];
+      const Vec2 d = g.b - g.a;
+      const double u = std::clamp(dot(xi - g.a, d) / norm2(d), 0.0, 1.0);
+      EXPECT_FALSE(hidden(around, xi, g.a + u * d)) << "segment " << g.id;
+    }
+    checked += all.size() - m.cands.size();
+    for (const auto& im : m.images) EXPECT_TRUE(hidden(around, xi, im.x));
+  }
+  EXPECT_GT(checked, 0) << "some particle near the tip had a hidden candidate to drop";
 }
 
 }  // namespace
