@@ -232,7 +232,9 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
       }
       for (std::uint32_t i = grid.cell_begin(c); i < grid.cell_end(c); ++i) {
         const kernels::Vec2 xi{in.x[i], in.y[i]};
-        if (!walls.gather(grid, c % nx, c / nx, xi, R, cands)) {
+        // The candidates (19) from the cell's segments, as WallSegments::gather picks them.
+        if (kernels::select_candidates(walls_around.segs, walls_around.n, xi, R, cands) !=
+            kernels::GhostStatus::ok) {
           failed_id[tid] = ids[i];
           failure[tid] = fmt::format("{} at ({:.6g}, {:.6g}) m",
                                      kernels::to_string(kernels::GhostStatus::too_many_candidates),
