@@ -141,9 +141,10 @@ bool FluidDecomposition::rebalance(const sph::FluidState& s, double imbalance,
 
 void FluidDecomposition::restore(sph::FluidState& s, const std::vector<double>& cuts) {
   if (!active()) return;
-  if (cuts.size() != static_cast<std::size_t>(comm_->size()) + 1)
+  if (cuts.size() != static_cast<std::size_t>(comm_->size()) + 1) {
     throw std::invalid_argument(fmt::format("the checkpoint was written on {} ranks, not {}",
                                             cuts.size() - 1, comm_->size()));
+  }
   cuts_ = cuts;
   keep_own(s);
 }
