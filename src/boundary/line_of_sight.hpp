@@ -11,6 +11,9 @@ namespace ghostfsi::boundary {
 
 // Proper crossing of p-q with a-b; touching or collinear does not cut. The decision uses
 // orientations against a-b first, which are the same numbers seen from either particle.
+// ThroughEnds: p-q passing exactly through a or b (p and q strictly on either side of the
+// line) counts as crossing too, as the mirror pass needs for reflections of a lattice row.
+template <bool ThroughEnds = false>
 GHOSTFSI_FORCE_INLINE bool crosses(kernels::Vec2 p, kernels::Vec2 q,
                                    const kernels::GhostSegment& s) {
   const kernels::Vec2 ab = s.b - s.a;
@@ -20,6 +23,7 @@ GHOSTFSI_FORCE_INLINE bool crosses(kernels::Vec2 p, kernels::Vec2 q,
   const kernels::Vec2 pq = q - p;
   const double d3 = kernels::cross(pq, s.a - p);
   const double d4 = kernels::cross(pq, s.b - p);
+  if constexpr (ThroughEnds) return (d3 >= 0.0 && d4 <= 0.0) || (d3 <= 0.0 && d4 >= 0.0);
   return (d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0);
 }
 

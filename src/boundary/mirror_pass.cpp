@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "boundary/boundary_particle.hpp"
+#include "boundary/line_of_sight.hpp"
 #include "case/case_error.hpp"
 #include "ghostfsi/parallel/neighbour_loop.hpp"
 
@@ -95,10 +96,15 @@ kernels::Vec2 reflect(const Tangent& T, kernels::Vec2 x) {
   return x - (2.0 * kernels::dot(T.n, x - T.a)) * T.n;
 }
 
+// Where x's nearest point on the segment lies, as a fraction of it in [0, 1].
+double foot_on(const kernels::GhostSegment& g, kernels::Vec2 x) {
+  const kernels::Vec2 ab = g.b - g.a;
+  const double u = kernels::dot(x - g.a, ab) / kernels::norm2(ab);
+  return u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+}
+
 MirrorImage owned_by(const kernels::CandidateList& cands, int s, kernels::Vec2 x) {
-  const kernels::Vec2 ab = cands[s].b - cands[s].a;
-  const double u = kernels::dot(x - cands[s].a, ab) / kernels::norm2(ab);
-  return {x, s, u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u)};
+  return {x, s, foot_on(cands[s], x)};
 }
 
 }  // namespace
@@ -107,15 +113,7 @@ bool hidden(const WallsAround& walls, kernels::Vec2 xi, kernels::Vec2 x) {
   // Unlike the fluid pass's proper crossing, a line through a vertex counts as crossing: the
   // reflection of a lattice row lands exactly there (the flat-wall test).
   for (int s = 0; s < walls.n; ++s) {
-    const kernels::GhostSegment& g = walls.segs[s];
-    const kernels::Vec2 ab = g.b - g.a;
-    const double d1 = kernels::cross(ab, xi - g.a);
-    const double d2 = kernels::cross(ab, x - g.a);
-    if (!((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))) continue;
-    const kernels::Vec2 pq = x - xi;
-    const double d3 = kernels::cross(pq, g.a - xi);
-    const double d4 = kernels::cross(pq, g.b - xi);
-    if ((d3 >= 0.0 && d4 <= 0.0) || (d3 <= 0.0 && d4 >= 0.0)) return true;
+    if (crosses<true>(xi, x, walls.segs[s])) return true;
   }
   return false;
 }
@@ -125,12 +123,9 @@ void keep_visible_candidates(const WallsAround& walls, kernels::Vec2 xi,
   int kept = 0;
   for (int s = 0; s < cands.size(); ++s) {
     const kernels::GhostSegment& g = cands[s];
-    const kernels::Vec2 d = g.b - g.a;
-    double u = kernels::dot(xi - g.a, d) / kernels::norm2(d);
-    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
     // Pulled a hair towards x_i, so that neither the segment itself nor its neighbours at a
     // vertex count as crossing the line to it through round-off.
-    const kernels::Vec2 foot = g.a + u * d;
+    const kernels::Vec2 foot = g.a + foot_on(g, xi) * (g.b - g.a);
     if (!hidden(walls, xi, foot + 1e-6 * (xi - foot))) cands[kept++] = g;
   }
   cands.resize_down(kept);

@@ -75,8 +75,8 @@ struct WallsAround {
   int n;
 };
 
-// True if the walls hide x from x_i: the line between them properly crosses a segment, as a
-// fluid pair is cut in the fluid pass (line_of_sight.hpp).
+// True if the walls hide x from x_i: the line between them crosses a segment, through its ends
+// too (crosses<true> of line_of_sight.hpp; the fluid pass cuts a pair on proper crossings).
 bool hidden(const WallsAround& walls, kernels::Vec2 xi, kernels::Vec2 x);
 
 // Drops the candidates whose point nearest x_i the walls hide from x_i: the tangents are those
