@@ -237,11 +237,25 @@ void Simulation::evaluate_rates(double dt) {
   vol_.resize(n);
   p_eval_.resize(n);
   const double half = 0.5 * dt;
+  // The rates are evaluated at the end of the step, predicted from its start: the velocity with
+  // the acceleration of t_n (Euler), the density with its rate at mid-step extrapolated from the
+  // last two evaluations (Adams-Bashforth 2); the corrector is the trapezoid of the half kicks.
+  // The pressure follows the density, which makes it the position-like variable of the
+  // acoustic system, yet it is kicked like a velocity. Predicted by Euler as well, the scheme
+  // (Heun's) amplifies an undamped oscillation by 1 + (w dt)^4 / 4 per step: the acoustic modes
+  // grow and, at the FSI2 density ratio, so do the bar's surface modes that the fluid's
+  // pressure holds. With the extrapolated density rate it damps them by (w dt)^4 / 8 per step
+  // for w dt below 0.75 (acoustic modes reach about cfl_acoustic). The velocity keeps Euler's
+  // prediction: extrapolated, it would cut the viscous term's stable step from lambda dt = 2
+  // to 0.5. The first step has no history and predicts the density by Euler too.
+  const double extrapolate = dt > 0.0 && dt_last_ > 0.0 ? dt / dt_last_ : 0.0;
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
     vxe_[i] = s_.vx[i] + half * s_.ax[i];
     vye_[i] = s_.vy[i] + half * s_.ay[i];
-    const double rho = s_.rho[i] + half * s_.drho[i];
+    const double rho =
+        s_.rho[i] + half * (s_.drho[i] + extrapolate * (s_.drho[i] - s_.drho_prev[i]));
+    s_.drho_prev[i] = s_.drho[i];
     rhoe_[i] = rho;
     inv_rho_[i] = 1.0 / rho;
     vol_[i] = s_.m[i] * inv_rho_[i];
@@ -551,6 +565,7 @@ void Simulation::visit_checkpoint(Self& self, Arrays&& arrays, Scalars&& scalars
                          {"ax", &s.ax},
                          {"ay", &s.ay},
                          {"drho", &s.drho},
+                         {"drho_prev", &s.drho_prev},
                          {"shift_x", &s.shift_x},
                          {"shift_y", &s.shift_y},
                          {"frame_times", &self.frame_times_},
@@ -657,6 +672,9 @@ void Simulation::load_checkpoint(const fs::path& file) {
       *this,
       [&](const char* key, auto& v) {
         if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<double>>) {
+          // A checkpoint written before the density predictor kept its history has none: the
+          // first step then predicts as the very first step of a run does.
+          if (&v == &s_.drho_prev && !f.has(key)) return;
           v = f.read_doubles(key);
         } else {
           v = f.read_int64(key);
@@ -664,6 +682,7 @@ void Simulation::load_checkpoint(const fs::path& file) {
       },
       [&](const char* key, double& v) { v = f.read_attribute_double(key); });
   s_.n_owned = s_.x.size();
+  if (s_.drho_prev.size() != s_.size()) s_.drho_prev = s_.drho;
   s_.zone.assign(s_.size(), sph::Zone::fluid);
   if (open_.active()) {
     const auto zone = f.read_int64("zone");

@@ -68,6 +68,7 @@ void FluidState::permute(const std::vector<std::uint32_t>& order, PermuteScratch
     g.ax[k] = ax[o];
     g.ay[k] = ay[o];
     g.drho[k] = drho[o];
+    g.drho_prev[k] = drho_prev[o];
     g.shift_x[k] = shift_x[o];
     g.shift_y[k] = shift_y[o];
     g.id[k] = id[o];

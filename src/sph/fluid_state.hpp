@@ -25,6 +25,9 @@ struct FluidState {
   std::vector<Zone> zone;  // all fluid in a closed scene
   // Rates of the last evaluation, needed by the next kick.
   std::vector<double> ax, ay, drho;
+  // The density rate of the evaluation before it: the evaluation's predicted density
+  // extrapolates the rate to the middle of the step from the two (Simulation::evaluate_rates).
+  std::vector<double> drho_prev;
   // Particle displacement (12) from the last evaluation, applied in the next drift.
   std::vector<double> shift_x, shift_y;
 
@@ -45,13 +48,17 @@ struct FluidState {
   // Every per-particle array, for operations that treat them alike.
   template <class F>
   void for_each_array(F&& f) {
-    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &ax, &ay, &drho, &shift_x, &shift_y}) f(*a);
+    for (auto* a :
+         {&x, &y, &vx, &vy, &rho, &p, &m, &ax, &ay, &drho, &drho_prev, &shift_x, &shift_y})
+      f(*a);
     f(id);
     f(zone);
   }
   template <class F>
   void for_each_array(F&& f) const {
-    for (auto* a : {&x, &y, &vx, &vy, &rho, &p, &m, &ax, &ay, &drho, &shift_x, &shift_y}) f(*a);
+    for (auto* a :
+         {&x, &y, &vx, &vy, &rho, &p, &m, &ax, &ay, &drho, &drho_prev, &shift_x, &shift_y})
+      f(*a);
     f(id);
     f(zone);
   }
@@ -60,6 +67,7 @@ struct FluidState {
   void for_each_array_with(FluidState& other, F&& f) {
     f(x, other.x), f(y, other.y), f(vx, other.vx), f(vy, other.vy), f(rho, other.rho);
     f(p, other.p), f(m, other.m), f(ax, other.ax), f(ay, other.ay), f(drho, other.drho);
+    f(drho_prev, other.drho_prev);
     f(shift_x, other.shift_x), f(shift_y, other.shift_y), f(id, other.id), f(zone, other.zone);
   }
 };

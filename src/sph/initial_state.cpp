@@ -125,11 +125,7 @@ FluidState make_initial_state(const Case& c) {
     }
   }
   const std::size_t n = s.x.size();
-  s.ax.assign(n, 0.0);
-  s.ay.assign(n, 0.0);
-  s.drho.assign(n, 0.0);
-  s.shift_x.assign(n, 0.0);
-  s.shift_y.assign(n, 0.0);
+  for (auto* a : {&s.ax, &s.ay, &s.drho, &s.drho_prev, &s.shift_x, &s.shift_y}) a->assign(n, 0.0);
   s.n_owned = n;
   return s;
 }

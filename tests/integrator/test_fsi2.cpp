@@ -1,9 +1,10 @@
 // The coupled Turek-Hron FSI2 scene at dx = 0.01 through the start-up window where the
 // coupling went unstable: the staggered scheme inverted an element at t = 0.36-0.43 s; the
 // synchronised one at the fluid's usual step (cfl_acoustic 0.25) had the bar's surface nodes at
-// 0.42-0.67 m/s by t = 1 s; the case's step (0.125) keeps them at 0.013 m/s. It must stay
-// stable, keep (27) to round-off in every evaluation, and no fluid particle may be found
-// inside a body.
+// 0.42-0.67 m/s by t = 1 s while its density predictor used the rate of t_n over the whole
+// step, and 0.013 m/s at half the step; with the rate extrapolated to mid-step they stay at
+// about 0.02 m/s at 0.25, the case's step. It must stay stable, keep (27) to round-off in every
+// evaluation, and no fluid particle may be found inside a body.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,7 +40,7 @@ TEST(TurekHronFsi2, CoarseStartUpIsStableConservesMomentumAndKeepsFluidOutOfBodi
   // Round-off of sums over 12 000 particles and 1300 segments: 1e-12 of sum m |a - g|.
   EXPECT_LT(std::get<double>(*s.find("momentum_residual_max")), 1e-12);
   // The inflow's mean is 0.5 m/s at t = 1 s; a stable bar's nodes move at a few per cent of
-  // it (measured 0.013 m/s), the unstable ones at 0.4 m/s and more.
+  // it, the unstable ones at 0.4 m/s and more.
   EXPECT_LT(node_speed_max, 0.1);
   EXPECT_EQ(inside, 0);
 }
