@@ -4,7 +4,7 @@
 # quantity's largest value). Left out: the momentum residual, itself round-off, and the total
 # momentum, a sum that cancels to about 1e-17 of sum m |v| here (Taylor-Green is symmetric),
 # which the particle velocities in the fields bound instead. Still water
-# stops at 0.015 s, before the ghost ties that turn summation order into jumps
+# stops at 0.005 s, before the ghost ties that turn summation order into jumps
 # (tests/mpi/test_mpi_fluid.cpp).
 # usage: run_vs_serial.sh GHOSTFSI_EXE SOURCE_DIR MPIEXEC NP
 set -euo pipefail
@@ -25,8 +25,8 @@ check() {
 }
 check poiseuille "$src/cases/poiseuille.toml" --set time.t_end=0.03 \
   --set analysis.poiseuille.t_transient=0.01
-check still_water "$src/cases/still_water.toml" --set time.t_end=0.015 \
-  --set output.probes_every=0.001 --set output.fields_every=0.005
+check still_water "$src/cases/still_water.toml" --set time.t_end=0.005 \
+  --set output.probes_every=0.0005 --set output.fields_every=0.0025
 check taylor_green "$src/cases/taylor_green.toml" --set fluid.dx=0.02 --set time.t_end=0.05
 # Inflow ramped over 2 s: no particle has crossed an opening by 0.01 s, so the ids still match.
 check fsi2 "$src/cases/turek_hron_fsi2.toml" --set fluid.dx=0.01 --set time.t_end=0.01 \

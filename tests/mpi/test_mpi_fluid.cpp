@@ -13,9 +13,10 @@
 // split while it is above A_cr, a ghost counts while it is inside the support), and on the
 // lattice of still water some are met with ties, so an ulp decides how many ghosts a particle
 // gets. The serial solver itself then departs from itself by 1e-4 m/s when only its
-// particles' initial order is changed (measured: the first such step at 0.02 s, 6.9e-4 m/s at
-// 0.3 s). Still water is therefore compared strictly up to 0.015 s, before the first such
-// event, and after 0.3 s against the serial solver's own sensitivity measured here.
+// particles' initial order is changed (measured 18 Dec: 1e-15 dx at 0.005 s, then 1.6e-7 dx
+// and 2.9e-5 m/s at 0.0075 s, 1.5e-4 m/s at 0.015 s). Still water is therefore compared
+// strictly up to 0.005 s, before the first such event, and after 0.3 s against the serial
+// solver's own sensitivity measured here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -138,8 +139,8 @@ void expect_round_off(const Differences& d) {
 }
 
 TEST(MpiFluid, StillWaterMatchesSerialToRoundOffBeforeAGhostTie) {
-  const Case c = repo_case("cases/still_water.toml", {"time.t_end=0.015"});
-  expect_round_off(compare_with_serial(c, "still water to 0.015 s"));
+  const Case c = repo_case("cases/still_water.toml", {"time.t_end=0.005"});
+  expect_round_off(compare_with_serial(c, "still water to 0.005 s"));
 }
 
 TEST(MpiFluid, StillWaterStaysWithinTheSerialSolversOwnOrderSensitivity) {
