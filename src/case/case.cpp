@@ -305,6 +305,18 @@ void parse_open_boundaries(const Table& root, Case& c) {
     if (c.inlet && s.x <= c.inlet->x)
       out->fail("x", fmt::format("must lie downstream of inlet.x = {} m", c.inlet->x));
     s.pressure = out->number_or("pressure", 0.0, "outlet pressure, Pa");
+    if (c.fluid.p0 != 0.0) {
+      // Measured on the airfoil at dx = 0.05 (18 Dec): with p0 = 25 and 100 Pa and the outlet at
+      // p0, the inlet's pressure settled at 22 and 47 Pa, below the outlet's, the mean velocity
+      // upstream of the body (x = 3 m) was 3 % and 9 % RMS off the reference's, and cl fell from
+      // 0.785 to 0.71 and 0.59. Probably because the symmetric pressure term (7) acts on the
+      // absolute pressure and the open buffers' cut supports do not balance it.
+      out->fail("pressure",
+                fmt::format("an [outlet] needs fluid.p0 = 0 (it is {} Pa): with a background "
+                            "pressure the open buffers drain or fill the channel; set "
+                            "fluid.p0 = 0 and give the outlet's pressure here",
+                            c.fluid.p0));
+    }
     c.outlet = s;
   }
   if (c.inlet || c.outlet) {

@@ -209,6 +209,21 @@ TEST(CaseValidation, PoiseuilleBodyForceMustLieAlongThePlates) {
   EXPECT_NE(e.find("across"), std::string::npos) << e;
 }
 
+// A background pressure with a pressure outlet drained the airfoil's channel (src/case/case.cpp):
+// refused, naming both keys.
+TEST(CaseValidation, OutletRefusesABackgroundPressure) {
+  const std::string file = std::string(GHOSTFSI_SOURCE_DIR) + "/cases/open_channel.toml";
+  EXPECT_NO_THROW(ghostfsi::load_case_file(file, {"fluid.p0=0"}));
+  try {
+    ghostfsi::load_case_file(file, {"fluid.p0=10"});
+    ADD_FAILURE() << "fluid.p0 = 10 with an [outlet] was accepted";
+  } catch (const CaseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("fluid.p0 = 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("outlet"), std::string::npos) << m;
+  }
+}
+
 // Every case file shipped in cases/, so a new one is checked without being listed here.
 TEST(CaseValidation, RepositoryCasesAreValid) {
   int n = 0;
