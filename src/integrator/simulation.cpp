@@ -247,8 +247,11 @@ void Simulation::evaluate_rates(double dt) {
   // pressure holds. With the extrapolated density rate it damps them by (w dt)^4 / 8 per step
   // for w dt below 0.75 (acoustic modes reach about cfl_acoustic). The velocity keeps Euler's
   // prediction: extrapolated, it would cut the viscous term's stable step from lambda dt = 2
-  // to 0.5. The first step has no history and predicts the density by Euler too.
-  const double extrapolate = dt > 0.0 && dt_last_ > 0.0 ? dt / dt_last_ : 0.0;
+  // to 0.5. The first step has no history and predicts the density by Euler too, and so does a
+  // step more than twice the last: after the sliver that lands a run on t_end (a restart with a
+  // later t_end), the ratio would multiply a difference of rates that holds no mid-step trend.
+  const double ratio = dt > 0.0 && dt_last_ > 0.0 ? dt / dt_last_ : 0.0;
+  const double extrapolate = ratio <= 2.0 ? ratio : 0.0;
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
   for (std::size_t i = 0; i < n; ++i) {
     vxe_[i] = s_.vx[i] + half * s_.ax[i];
