@@ -5,6 +5,7 @@ on top) and the probe time series. Case families add their comparison with the r
 Taylor-Green energy decay, still-water pressure profile (Fig. 9), Poiseuille velocity
 profiles, Turek-Hron tip displacement.
 """
+import argparse
 import csv
 import json
 import math
@@ -161,22 +162,146 @@ def plot_moments(out, summary, plots):
         plt.close(fig)
 
 
-def plot_tip(out, summary, plots):
+def read_featflow_history(reference):
+    """FEATFLOW's FSI2 history (level 4, dt = 5e-4 s): time, drag, lift, ux, uy; None if absent."""
+    path = os.path.join(reference, "featflow_fsi2_reference_history.csv")
+    if not os.path.exists(path):
+        print(f"plot: no {path}: the tip figure is drawn without the reference history")
+        return None
+    with open(path) as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    data = np.array(rows[1:], dtype=float)
+    return {name: data[:, k] for k, name in enumerate(rows[0])}
+
+
+def upward_crossings(t, y):
+    """Times where y rises through its mean, by linear interpolation between samples."""
+    y = y - y.mean()
+    k = np.nonzero((y[:-1] < 0) & (y[1:] >= 0))[0]
+    return t[k] - y[k] * (t[k + 1] - t[k]) / (y[k + 1] - y[k])
+
+
+def plot_tip(out, summary, plots, reference):
+    """Fig. 20: uy of point A against time, with the 2006 band and FEATFLOW's history."""
     pr = read_probes(out)
     if "A.uy" not in pr:
         return
-    fig, ax = plt.subplots(figsize=(8, 3.5))
-    ax.plot(pr["t"], pr["A.uy"] * 1e3, lw=0.8, label="GhostFSI")
+    t, uy = pr["t"], pr["A.uy"] * 1e3
+    fig, ax = plt.subplots(figsize=(9, 3.8))
+    ax.plot(t, uy, lw=0.8, label="GhostFSI")
+    if summary["case"] == "turek_hron_fsi2":
+        # Turek & Hron (2006) summary: uy = 1.23 +- 80.6 mm.
+        for v in (1.23 + 80.6, 1.23 - 80.6):
+            ax.axhline(v, color="k", lw=0.6, ls="--")
+        ax.plot([], [], "k--", lw=0.6, label="Turek & Hron 2006: 1.23 +- 80.6 mm")
+        ref = read_featflow_history(reference)
+        ours = upward_crossings(t[t >= t[-1] - 2.0], uy[t >= t[-1] - 2.0])
+        if ref is not None and len(ours):
+            # FEATFLOW's phase is arbitrary against ours: its last upward crossing is put on ours.
+            theirs = upward_crossings(ref["time"], ref["uy"])
+            shift = ours[-1] - theirs[-1]
+            ax.plot(ref["time"] + shift, ref["uy"] * 1e3, "r-", lw=0.8,
+                    label=f"FEATFLOW L4 history, shifted by {shift:+.3f} s")
+        ax.set_xlim(max(0.0, t[-1] - 4.0), t[-1])
     ax.set_xlabel("t (s)")
     ax.set_ylabel("uy(A) (mm)")
-    ax.set_title(f"{summary['case']}: tip displacement")
-    ax.legend()
+    amp = summary.get("tip_uy_amplitude", float("nan")) * 1e3
+    freq = summary.get("tip_uy_frequency_hz", float("nan"))
+    ax.set_title(f"{summary['case']}: tip y-displacement ({amp:.1f} mm at {freq:.3f} Hz)")
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
     fig.savefig(os.path.join(plots, "tip_displacement.png"), dpi=130)
     plt.close(fig)
 
 
-def main(outs):
-    for out in outs:
+def frames_at_phases(out, summary, phases):
+    """The saved frames nearest to the given phases of the periodic tip uy oscillation.
+
+    Phase 0 is the last upward crossing of uy through its mean. Every frame of the last 5 s is
+    a candidate: its phase (t - t0) f mod 1 is matched to each quarter, so frames saved every
+    0.25 s (about half a period) still sample the cycle finely.
+    """
+    pr = read_probes(out)
+    f0 = summary["tip_uy_frequency_hz"]
+    window = pr["t"] >= pr["t"][-1] - 5.0 / f0
+    t0 = upward_crossings(pr["t"][window], pr["A.uy"][window])[-1]
+    fh = h5py.File(os.path.join(out, "fields.h5"), "r")
+    times = fh["time"][:]
+    late = np.nonzero(times >= pr["t"][-1] - 5.0)[0]
+    picks = []
+    for ph in phases:
+        d = ((times[late] - t0) * f0 - ph) % 1.0
+        d = np.minimum(d, 1.0 - d)
+        k = late[np.argmin(d)]
+        picks.append((k, times[k], ((times[k] - t0) * f0) % 1.0))
+    return fh, picks
+
+
+def bar_quads(st):
+    """Corner coordinates and mean nodal sigma_xx of the structure's quads behind the cylinder."""
+    xy, quads, sxx = st["xy"][:], st["quads"][:].reshape(-1, 4), st["sxx"][:]
+    corners = xy[quads]
+    bar = (corners[:, :, 0].min(axis=1) > 0.245) & (np.abs(corners[:, :, 1].mean(axis=1) - 0.2) < 0.2)
+    return corners[bar], sxx[quads[bar]].mean(axis=1)
+
+
+def plot_fsi_cycle(out, summary, plots):
+    """Figs. 21 and 22: pressure with the bar coloured by sigma_xx, and speed, over one cycle."""
+    from matplotlib.collections import PolyCollection
+
+    if not math.isfinite(summary.get("tip_uy_frequency_hz", float("nan"))):
+        return
+    fh, picks = frames_at_phases(out, summary, [0.0, 0.25, 0.5, 0.75])
+    frames = [fh[f"frame_{k:06d}"] for k, _, _ in picks]
+    view = [(fr["xy"][:, 0] > 0.25) for fr in frames]
+    p_lim = np.percentile(np.abs(np.concatenate([fr["p"][:][v] for fr, v in zip(frames, view)])), 98)
+    s_lim = max(np.abs(bar_quads(fr["structure"])[1]).max() for fr in frames) / 1e3
+    labels = ["t0", "t0 + T/4", "t0 + T/2", "t0 + 3T/4"]
+    for kind in ("pressure", "velocity"):
+        fig, axes = plt.subplots(4, 1, figsize=(7, 11), sharex=True)
+        for ax, fr, (k, t, got), lab in zip(axes, frames, picks, labels):
+            xy = fr["xy"][:]
+            if kind == "pressure":
+                sc = ax.scatter(xy[:, 0], xy[:, 1], c=fr["p"][:], s=1.2, cmap="coolwarm",
+                                vmin=-p_lim, vmax=p_lim, rasterized=True)
+            else:
+                sc = ax.scatter(xy[:, 0], xy[:, 1], c=np.hypot(fr["vx"][:], fr["vy"][:]), s=1.2,
+                                cmap="viridis", vmin=0, vmax=2.2, rasterized=True)
+            draw_structure(ax, fr)
+            corners, sxx = bar_quads(fr["structure"])
+            pc = PolyCollection(corners, array=sxx / 1e3, cmap="jet", edgecolors="k",
+                                linewidths=0.1, zorder=3)
+            pc.set_clim(-s_lim, s_lim)
+            if kind == "pressure":
+                ax.add_collection(pc)
+            ax.set_aspect("equal")
+            ax.set_xlim(0.1, 0.8)
+            ax.set_ylim(0.0, 0.41)
+            ax.set_ylabel("y (m)")
+            ax.set_title(f"{lab}: t = {t:.3f} s (phase {got:.2f} of the cycle)", fontsize=9)
+        axes[-1].set_xlabel("x (m)")
+        if kind == "pressure":
+            fig.colorbar(sc, ax=axes, label="fluid pressure (Pa)", orientation="horizontal",
+                         fraction=0.025, pad=0.05, extend="both")
+            fig.colorbar(pc, ax=axes, label="bar sigma_xx, element mean of the nodes (kPa)",
+                         orientation="horizontal", fraction=0.025, pad=0.06)
+            fig.suptitle(f"{summary['case']}: pressure and bar stress over a cycle (Fig. 21)")
+        else:
+            fig.colorbar(sc, ax=axes, label="speed (m/s)", orientation="horizontal",
+                         fraction=0.025, pad=0.05, extend="max")
+            fig.suptitle(f"{summary['case']}: speed over a cycle (Fig. 22)")
+        fig.savefig(os.path.join(plots, f"cycle_{kind}.png"), dpi=130)
+        plt.close(fig)
+
+
+def main(argv):
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    ap = argparse.ArgumentParser(description="PNG figures of GhostFSI runs (OUT_DIR/plots/)")
+    ap.add_argument("outs", nargs="+", metavar="OUT_DIR")
+    ap.add_argument("--reference", default=os.path.join(root, "..", "shared", "reference"),
+                    help="folder with featflow_fsi2_reference_history.csv (default ../shared/reference)")
+    args = ap.parse_args(argv)
+    for out in args.outs:
         summary = json.load(open(os.path.join(out, "summary.json")))
         name = summary["case"]
         plots = os.path.join(out, "plots")
@@ -192,11 +317,11 @@ def main(outs):
         if "velocity_l2_error_transient" in summary:
             plot_poiseuille(out, summary, plots)
         if name.startswith("turek_hron"):
-            plot_tip(out, summary, plots)
+            plot_tip(out, summary, plots, args.reference)
+        if name == "turek_hron_fsi2" and summary.get("n_fluid", 0) > 0:
+            plot_fsi_cycle(out, summary, plots)
         print(f"plots: {plots}")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2:
-        sys.exit("usage: scripts/plot OUT_DIR [OUT_DIR ...]")
     main(sys.argv[1:])
