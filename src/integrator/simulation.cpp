@@ -1004,9 +1004,10 @@ io::Summary Simulation::run(const RunOptions& opt) {
       if (k == PassTimers::output) output = sec;
     }
     // Fluid particles times steps over the time of the passes (the loop without output).
-    if (case_.has_fluid && total > output)
+    if (case_.has_fluid && total > output) {
       summary.set("particle_steps_per_second",
                   n_fluid * static_cast<double>(step_ - step_begin) / (total - output));
+    }
   };
 
   // On several ranks every rank runs this loop (the samples and reductions are collective) and
