@@ -45,7 +45,9 @@ except ImportError as e:  # ctest treats 77 as skipped
     print(f"naca_plot: {e}; apt-get install python3-numpy", file=sys.stderr)
     sys.exit(77)
 
-REFERENCE = "/work/shared/reference/naca"
+# The shared reference beside the checkout (../shared/reference/naca), as the README says.
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+REFERENCE = os.path.join(ROOT, "..", "shared", "reference", "naca")
 
 
 # ---- NACA 4-digit, eqs. (32)-(34), closed trailing edge (as src/geometry/naca.cpp) --------
