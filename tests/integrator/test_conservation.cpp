@@ -48,12 +48,13 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitForBit) {
 // step, 2.3e-3 in energy at w dt = 0.26: 7.5 times the energy after the 1000 steps here; the
 // extrapolated rate damps it (Simulation::evaluate_rates).
 TEST(Conservation, ShortSoundWaveDoesNotGrowWithoutDamping) {
+  // rho0 and c0 are set here, not taken from the case file, because the energy below uses them.
+  const double rho0 = 1.0, c0 = 10.0, c2 = c0 * c0, k = 2.0 * M_PI * 12.0;  // 12 waves in 1 m
   Simulation sim(ghostfsi::testing::taylor_green_case(
       {"fluid.dx=0.02", "fluid.nu=1e-9", "fluid.alpha_pi=0", "fluid.density_filter_every=0",
-       "fluid.shifting_beta=0", "time.t_end=100"}));
+       "fluid.shifting_beta=0", "time.t_end=100", "fluid.rho0=1.0", "fluid.c0=10.0"}));
   sim.initialise();
   auto& f = sim.fluid();
-  const double rho0 = 1.0, c2 = 100.0, k = 2.0 * M_PI * 12.0;  // 12 waves across the 1 m box
   for (std::size_t i = 0; i < f.size(); ++i) {
     f.vx[i] = f.vy[i] = f.ax[i] = f.ay[i] = f.drho[i] = f.drho_prev[i] = 0.0;
     f.rho[i] = rho0 * (1.0 + 1e-4 * std::sin(k * f.x[i]));
