@@ -20,11 +20,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def read_columns(path):
+    """A CSV file with a header row as {column: array}; lines starting with # are skipped."""
+    with open(path) as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    data = np.array(rows[1:], dtype=float)
+    return {name: data[:, k] for k, name in enumerate(rows[0])}
+
+
 def read_probes(out):
-    with open(os.path.join(out, "probes.csv")) as f:
-        rows = list(csv.reader(f))
-    head, data = rows[0], np.array(rows[1:], dtype=float)
-    return {name: data[:, k] for k, name in enumerate(head)}
+    return read_columns(os.path.join(out, "probes.csv"))
 
 
 def last_frame(out):
@@ -168,10 +173,7 @@ def read_featflow_history(reference):
     if not os.path.exists(path):
         print(f"plot: no {path}: the tip figure is drawn without the reference history")
         return None
-    with open(path) as f:
-        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    data = np.array(rows[1:], dtype=float)
-    return {name: data[:, k] for k, name in enumerate(rows[0])}
+    return read_columns(path)
 
 
 def upward_crossings(t, y):
