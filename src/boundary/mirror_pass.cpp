@@ -211,11 +211,7 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
     int tangent_of[kernels::kMaxCandidates];
     kernels::GhostSegment around[WallSegments::kMaxAround];
     detail::SegmentAccelerations acc;
-    // Static, in chunks of 4 cells dealt round-robin: each particle's forces land in the same
-    // thread's segment buffer in every run, so the reduced sums are the same bits run after run
-    // on a given thread count. With dynamic scheduling they differed at round-off, which the
-    // FSI2 flutter amplified to 1.4 % in frequency within 1.2 s
-    // (tests/integrator/test_fsi2_flutter).
+    // Static, for the same bits run after run on a given thread count (see ghost_pass.cpp).
 #pragma omp for schedule(static, 4)
     for (int c = 0; c < ncell; ++c) {
       if (!walls.near_wall(c) || grid.cell_begin(c) == grid.cell_end(c)) continue;

@@ -6,7 +6,7 @@
 // frequency are measured over the new samples only.
 //
 // The bounds are half of what halving dx does. The full runs (README, "Turek–Hron") gave an
-// amplitude of 76.2 mm at 1.843 Hz at dx = 0.01 and 83.3 mm at 1.896 Hz at dx = 0.005:
+// amplitude of 76.2 mm at 1.843 Hz at dx = 0.01 and 83.3 mm at 1.895 Hz at dx = 0.005:
 // +9.3 % and +2.9 %. So a change that moves the coarse flutter by more than 4.6 % in amplitude
 // or 1.45 % in frequency fails. The centres are the dx = 0.01 run's own: its amplitude over the
 // last two periods (it still grows by about 1 mm/s, 74.4 mm over t = 12-13.2 s), and the mean
