@@ -1,5 +1,5 @@
 // FSI2 at dx = 0.01 in its periodic flutter. Running from t = 0 to the developed oscillation
-// takes a quarter of an hour, so the test restarts from the state at t = 15 s of a full run
+// took 2 293 s on one thread, so the test restarts from the state at t = 15 s of a full run
 // (tests/data/fsi2_dx001_t15/checkpoint.h5, written by `ghostfsi run
 // cases/turek_hron_fsi2.toml --set fluid.dx=0.01`; the regeneration command is in
 // tests/data/README.md) and runs 1.2 s more, over two periods of the bar. Its tip amplitude and
