@@ -61,6 +61,7 @@ struct BoundaryParticle {
 // Sums of i over its boundary particles other than the acceleration (which goes per segment).
 struct BoundarySums {
   double div = 0.0, sh_x = 0.0, sh_y = 0.0, sw = 0.0, sdw = 0.0;
+  double mgx = 0.0, mgy = 0.0;  // sum m_k grad_i W_ik, for the tensile control
 };
 
 // Acceleration of i due to k, (7) with (8)-(9), and of it the viscous term (9) alone.
@@ -109,6 +110,8 @@ GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
                                          dvx * k.dx + dvy * k.dy, k.r2);  // (8)
   }
   double ax = -k.m * fac * gx, ay = -k.m * fac * gy;
+  sums.mgx += k.m * gx;
+  sums.mgy += k.m * gy;
   kernels::Vec2 visc{0.0, 0.0};
   if constexpr (Viscous) {
     const double kv =
@@ -131,11 +134,16 @@ GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
 // (26)-(27): the force of each candidate segment on i is the sum over the boundary particles
 // it produced (acc, per unit mass of i); i gets it, the segment gets -F in thread tid's
 // buffers. Then i's other boundary sums are written.
+// Under the tensile control (fluid_model.hpp) i at negative pressure also gets
+// 2 P_i sum_k m_k grad W_ik, which turns its pair sums with the boundary particles into
+// differences as the fluid pass does with its neighbours. The segments do not take it: they
+// take the sum, which is the wall's pressure (26), so the wall still feels the suction, and the
+// fluid's momentum then balances the segment forces only where no particle is below p = 0.
 template <bool Viscous, bool Shift>
 GHOSTFSI_FORCE_INLINE void finish_near_wall_particle(
     std::uint32_t i, const kernels::CandidateList& cands, const SegmentAccelerations& acc,
     double mi, double rhoi, const BoundarySums& sums, double shift_factor,
-    const sph::PairOutputs& out, int tid, GhostWorkspace& ws) {
+    const sph::PairOutputs& out, int tid, GhostWorkspace& ws, double tensile_share = 0.0) {
   double acc_x = 0.0, acc_y = 0.0;
   auto& fx = ws.fx[tid];
   auto& fy = ws.fy[tid];
@@ -153,8 +161,8 @@ GHOSTFSI_FORCE_INLINE void finish_near_wall_particle(
       vy[cands[s].id] -= mi * acc.vy[s];
     }
   }
-  out.ax[i] += acc_x;
-  out.ay[i] += acc_y;
+  out.ax[i] += acc_x + tensile_share * sums.mgx;
+  out.ay[i] += acc_y + tensile_share * sums.mgy;
   out.drho[i] += rhoi * sums.div;  // (6)
   if constexpr (Shift) {
     out.shift_x[i] += shift_factor * sums.sh_x;

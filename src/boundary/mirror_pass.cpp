@@ -297,7 +297,8 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                                            mirror_source(j, xj);
                                          });
         detail::finish_near_wall_particle<Viscous, Shift>(
-            i, cands, acc, in.m[i], pi.rho, sums, Shift ? gin.shift_factor[i] : 0.0, out, tid, ws);
+            i, cands, acc, in.m[i], pi.rho, sums, Shift ? gin.shift_factor[i] : 0.0, out, tid, ws,
+            pi.p_over_rho2 - model.own_pressure_share(pi.p_over_rho2));
       }
     }
   }

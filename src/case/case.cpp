@@ -90,6 +90,8 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   f.density_filter_every = static_cast<int>(every);
   f.shifting_beta =
       t.non_negative_or("shifting_beta", 0.0, "beta of the particle displacement (12)");
+  f.tensile_control = t.boolean_or(
+      "tensile_control", false, "pressure term (7) as a difference where p < 0 (Sun et al. 2018)");
   // A periodic box must hold a whole number of particle spacings or the lattice will not tile.
   auto check_tiles = [&](double len, const char* axis) {
     const double n = len / f.dx;
@@ -304,17 +306,23 @@ void parse_open_boundaries(const Table& root, Case& c) {
     }
     if (c.inlet && s.x <= c.inlet->x)
       out->fail("x", fmt::format("must lie downstream of inlet.x = {} m", c.inlet->x));
-    s.pressure = out->number_or("pressure", 0.0, "outlet pressure, Pa");
-    if (c.fluid.p0 != 0.0) {
-      // Measured on the airfoil at dx = 0.05 (18 Dec): with p0 = 25 and 100 Pa and the outlet at
-      // p0, the inlet's pressure settled at 22 and 47 Pa, below the outlet's, the mean velocity
-      // upstream of the body (x = 3 m) was 3 % and 9 % RMS off the reference's, and cl fell from
-      // 0.785 to 0.71 and 0.59. Probably because the symmetric pressure term (7) acts on the
-      // absolute pressure and the open buffers' cut supports do not balance it.
-      out->fail("pressure",
-                fmt::format("an [outlet] needs fluid.p0 = 0 (it is {} Pa): with a background "
-                            "pressure the open buffers drain or fill the channel; set "
-                            "fluid.p0 = 0 and give the outlet's pressure here",
+    s.pressure =
+        out->number_or("pressure", c.fluid.p0, "outlet pressure, Pa, absolute (fluid.p0 included)");
+    s.velocity = out->choice("velocity", "momentum", {"momentum", "extrapolated"},
+                             "buffer velocity: by momentum (7), or extrapolated from upstream") ==
+                         "extrapolated"
+                     ? OutletVelocity::extrapolated
+                     : OutletVelocity::momentum;
+    if (c.fluid.p0 != 0.0 && s.velocity == OutletVelocity::momentum) {
+      // Measured on the airfoil at dx = 0.05 (18 Dec, 10 s ramp): with p0 = 25 and 100 Pa and the
+      // buffer moved by (7), the inlet's pressure settled at 22 and 47 Pa, below the outlet's,
+      // and cl fell from 0.785 to 0.71 and 0.59. The symmetric pressure term (7) acts on the
+      // absolute pressure, so the buffer's last rows, whose supports the end of the domain
+      // cuts, are pushed out at about 2 p0 / (rho h) and the buffer drains the channel.
+      out->fail("velocity",
+                fmt::format("must be \"extrapolated\" with a background pressure fluid.p0 = {} "
+                            "Pa: moved by (7), the buffer drains the channel; set "
+                            "outlet.velocity = \"extrapolated\" or fluid.p0 = 0",
                             c.fluid.p0));
     }
     c.outlet = s;
@@ -408,6 +416,12 @@ Case load_case(const CaseDocument& doc) {
         b->choice("ghost_pressure", "symmetric", {"symmetric", "consistent"},
                   "pressure term of the ghosts: the paper's symmetric (26), or consistent") ==
         "consistent";
+    if (c.boundary.consistent_pressure && c.fluid.tensile_control) {
+      // Both rewrite the boundary particles' pressure term; together they would count it twice.
+      b->fail("ghost_pressure",
+              "\"consistent\" cannot be combined with fluid.tensile_control = "
+              "true; use \"symmetric\" or turn the control off");
+    }
     if (b->has("free_slip")) {
       for (const auto& body : b->strings("free_slip", "bodies with free-slip walls")) {
         bool known = false;

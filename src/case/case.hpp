@@ -35,6 +35,9 @@ struct FluidSpec {
   std::array<double, 2> body_force{0.0, 0.0};  // gravity or driving force, m/s^2
   int density_filter_every = 0;                // steps between density corrections (14); 0 = never
   double shifting_beta = 0.0;                  // beta of the particle displacement (12); 0 = off
+  // Tensile instability control (Sun et al. 2018): a particle at negative pressure takes the
+  // pressure term of (7) as a difference, p_j - p_i, instead of a sum. Not the paper's.
+  bool tensile_control = false;
 
   [[nodiscard]] double h() const { return h_over_dx * dx; }
 };
@@ -185,10 +188,16 @@ struct InletSpec {
 
 // Pressure outlet: fluid that crosses x enters a buffer of `layers` columns held at the
 // prescribed pressure, moving on under the momentum equation (7), and removed at its far end.
+// How an outlet buffer particle moves: with the momentum equation (7), or at the mean velocity
+// of the fluid in the buffer-wide slab upstream of the outlet plane at its height (a zero
+// gradient across the buffer).
+enum class OutletVelocity { momentum, extrapolated };
+
 struct OutletSpec {
   double x = 0.0, y_min = 0.0, y_max = 0.0;  // m
   int layers = 4;
-  double pressure = 0.0;  // Pa
+  double pressure = 0.0;  // Pa, absolute: it includes fluid.p0
+  OutletVelocity velocity = OutletVelocity::momentum;
 };
 
 // A force time series: the fluid's force on the named bodies, summed over their segments

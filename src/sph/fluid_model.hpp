@@ -15,6 +15,14 @@ struct FluidModel {
   double alpha = 0.0;
   double gx = 0.0, gy = 0.0;
   double beta = 0.0;  // particle displacement (12)
+  // Where p_i < 0, (7) takes p_j - p_i: the pair sum of the pressures pulls particles
+  // together at negative pressure (the tensile instability); their difference does not.
+  bool tensile_control = false;
+
+  // The particle's own share in the pressure factor of (7): P_i, or -P_i under the control.
+  [[nodiscard]] double own_pressure_share(double p_over_rho2) const {
+    return tensile_control && p_over_rho2 < 0.0 ? -p_over_rho2 : p_over_rho2;
+  }
 
   [[nodiscard]] bool viscous() const { return nu > 0.0; }
   [[nodiscard]] bool artificial_viscosity() const { return alpha > 0.0; }
@@ -34,6 +42,7 @@ inline FluidModel make_fluid_model(const FluidSpec& f) {
   m.gx = f.body_force[0];
   m.gy = f.body_force[1];
   m.beta = f.shifting_beta;
+  m.tensile_control = f.tensile_control;
   return m;
 }
 

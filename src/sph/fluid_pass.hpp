@@ -62,7 +62,7 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
   parallel::for_each_particle_by_cell(grid, [&](std::uint32_t i, const parallel::CellRange* ranges,
                                                 int nr) {
     const double vxi = in.vx[i], vyi = in.vy[i];
-    const double Pi = in.p_over_rho2[i];
+    const double Pi = model.own_pressure_share(in.p_over_rho2[i]);
     const double rhoi = in.rho[i];
     const double inv_rhoi = in.inv_rho[i];
     double acc_x = 0.0, acc_y = 0.0, div = 0.0;

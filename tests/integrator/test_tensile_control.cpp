@@ -1,0 +1,75 @@
+// The tensile instability control (fluid.tensile_control, src/sph/fluid_model.hpp): at a
+// uniform negative pressure the fluid feels no pressure force, however disordered, while the
+// walls still take the pressure (26) as without the control.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "case/case.hpp"
+#include "integrator/simulation.hpp"
+
+namespace {
+
+using ghostfsi::Simulation;
+
+constexpr double kP = -100.0;  // Pa, everywhere
+
+// The Poiseuille channel at rest, no body force, every particle at p = kP and displaced from
+// its lattice site by up to 0.15 dx (a fixed sequence), so that sum_j m_j grad W_ij is not zero.
+Simulation disordered_channel(bool control) {
+  const auto c = ghostfsi::load_case_file(
+      std::string(GHOSTFSI_SOURCE_DIR) + "/cases/poiseuille.toml",
+      {"fluid.p0=" + std::to_string(kP), "fluid.body_force=[0.0, 0.0]",
+       std::string("fluid.tensile_control=") + (control ? "true" : "false")});
+  Simulation sim(c);
+  auto& f = sim.fluid();
+  const double dx = c.fluid.dx;
+  std::uint32_t state = 12345u;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state) / 4294967296.0 - 0.5;  // in [-0.5, 0.5)
+  };
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f.x[i] += 0.3 * dx * next();
+    f.y[i] += 0.3 * dx * next();
+  }
+  sim.initialise();
+  return sim;
+}
+
+double largest_acceleration(const Simulation& sim) {
+  const auto& f = sim.fluid();
+  double a = 0.0;
+  for (std::size_t i = 0; i < f.n_owned; ++i) a = std::max(a, std::hypot(f.ax[i], f.ay[i]));
+  return a;
+}
+
+TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls) {
+  const Simulation with = disordered_channel(true);
+  const Simulation without = disordered_channel(false);
+  const auto& c = with.scene_case();
+  // What a pressure difference |kP| across one spacing would give.
+  const double scale = std::abs(kP) / (c.fluid.rho0 * c.fluid.dx);
+  // Without the control the pair sums of the pressure pull the disordered particles about.
+  EXPECT_GT(largest_acceleration(without), 1e-2 * scale);
+  // With it each pair term is p_j - p_i = 0, with the fluid and with the ghosts alike.
+  EXPECT_LT(largest_acceleration(with), 1e-10 * scale);
+  // The segments take the sum (26) either way, and the plates feel the suction: the lower
+  // plate is pulled up by |kP| over its length, within the ghosts' quadrature (M0 within 2 %,
+  // issue 4) and the disorder.
+  ASSERT_EQ(with.segment_force_y().size(), without.segment_force_y().size());
+  double lower = 0.0;
+  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
+    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
+  for (const auto& seg : with.walls().segments()) {
+    if (seg.a.y < 0.5 * (c.domain.y_min + c.domain.y_max))
+      lower += with.segment_force_y()[static_cast<std::size_t>(seg.id)];
+  }
+  const double length = c.domain.x_max - c.domain.x_min;
+  EXPECT_NEAR(lower / (-kP * length), 1.0, 0.05) << "lower plate fy = " << lower << " N/m";
+}
+
+}  // namespace
