@@ -62,7 +62,6 @@ void OpenBoundaries::initialise(sph::FluidState& s) {
 
 void OpenBoundaries::impose_rates(sph::FluidState& s) const {
   const std::size_t n = s.size();
-  const bool extrapolated = outlet_ && outlet_->velocity == OutletVelocity::extrapolated;
   for (std::size_t i = 0; i < n; ++i) {
     const Zone z = s.zone[i];
     if (z == Zone::fluid) continue;
@@ -72,11 +71,7 @@ void OpenBoundaries::impose_rates(sph::FluidState& s) const {
       s.ax[i] = 0.0;  // its density follows (6)
       s.ay[i] = 0.0;
     } else {
-      s.drho[i] = 0.0;  // its pressure is the outlet's
-      if (extrapolated) {
-        s.ax[i] = 0.0;  // update() sets its velocity
-        s.ay[i] = 0.0;
-      }
+      s.drho[i] = 0.0;  // its velocity follows (7)
     }
   }
 }
@@ -103,31 +98,12 @@ void OpenBoundaries::update(sph::FluidState& s, double t, double dt) {
   const double w_in = inlet_ ? inlet_->layers * dx_ : 0.0;
   const double w_out = outlet_ ? outlet_->layers * dx_ : 0.0;
   double slab_in = 0.0, slab_out = 0.0;  // sum m vx over each slab
-  const bool extrapolate = outlet_ && outlet_->velocity == OutletVelocity::extrapolated;
-  // Rows of height dx across the outlet opening: sum m, m vx, m vy of the fluid in the slab.
-  const auto row_of = [&](double y) {
-    const auto k = static_cast<std::ptrdiff_t>(std::floor((y - outlet_->y_min) / dx_));
-    return std::clamp<std::ptrdiff_t>(k, 0, static_cast<std::ptrdiff_t>(rows_.size()) - 1);
-  };
-  if (extrapolate) {
-    rows_.assign(static_cast<std::size_t>(std::ceil((outlet_->y_max - outlet_->y_min) / dx_)) + 1,
-                 {0.0, 0.0, 0.0});
-  }
-  const auto add_to_row = [&](std::size_t i) {
-    auto& r = rows_[static_cast<std::size_t>(row_of(s.y[i]))];
-    r[0] += s.m[i];
-    r[1] += s.m[i] * s.vx[i];
-    r[2] += s.m[i] * s.vy[i];
-  };
   for (std::size_t i = 0; i < n; ++i) {
     const double x = s.x[i];
     Zone z = s.zone[i];
     if (z == Zone::fluid) {
       if (inlet_ && x >= in_x && x < in_x + w_in) slab_in += s.m[i] * s.vx[i];
-      if (outlet_ && x < out_x && x >= out_x - w_out) {
-        slab_out += s.m[i] * s.vx[i];
-        if (extrapolate) add_to_row(i);
-      }
+      if (outlet_ && x < out_x && x >= out_x - w_out) slab_out += s.m[i] * s.vx[i];
     }
     if (inlet_) {
       if (z == Zone::inlet) {
@@ -170,18 +146,6 @@ void OpenBoundaries::update(sph::FluidState& s, double t, double dt) {
       if (z == Zone::outlet) s.rho[i] = rho_out_;
     }
     s.zone[i] = z;
-  }
-  if (extrapolate) {
-    // The buffer moves with the fluid that reaches it, row by row, and not with (7): the
-    // symmetric pressure term acts on the absolute pressure, and the end of the domain cuts
-    // the supports of the buffer's last rows. A row with no fluid in the slab keeps its speed.
-    for (std::size_t i = 0; i < n; ++i) {
-      if (s.zone[i] != Zone::outlet || removed_[i]) continue;
-      const auto& r = rows_[static_cast<std::size_t>(row_of(s.y[i]))];
-      if (r[0] <= 0.0) continue;
-      s.vx[i] = r[1] / r[0];
-      s.vy[i] = r[2] / r[0];
-    }
   }
   if (count) {
     counters_.flux_in_integral += dt * (inlet_ ? slab_in / w_in : 0.0);

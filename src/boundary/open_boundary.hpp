@@ -8,16 +8,12 @@
 //   outlet: density of the prescribed pressure (10); velocity by (7), so the fluid's pressure
 //           pushes the buffer out and the walls keep it in the channel. (Frozen velocities
 //           would leave the buffer that starts at rest standing still, a wall across the
-//           outlet: with them the open channel's fluid escaped through a wall at t = 1.3 s.)
-//           Or, with outlet.velocity = "extrapolated", row by row the mean velocity of the
-//           fluid in the buffer-wide slab upstream of the plane: needed with a background
-//           pressure p0, which (7) would turn into a push out of the buffer's cut supports.
+//           outlet.)
 // Inlet particles that cross the inlet plane become fluid, and a new one starts one buffer
 // length upstream on the same row; fluid that crosses the outlet plane joins the outlet buffer
 // and is removed at its far end. The mass that crosses either plane is the mass flux.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -76,7 +72,6 @@ class OpenBoundaries {
   OpenBoundaryCounters counters_;
   std::vector<std::size_t> crossed_inlet_;  // scratch of update(), kept to avoid reallocation
   std::vector<std::uint8_t> removed_;
-  std::vector<std::array<double, 3>> rows_;  // per outlet row: sum m, m vx, m vy in the slab
 };
 
 }  // namespace ghostfsi::boundary

@@ -306,23 +306,21 @@ void parse_open_boundaries(const Table& root, Case& c) {
     }
     if (c.inlet && s.x <= c.inlet->x)
       out->fail("x", fmt::format("must lie downstream of inlet.x = {} m", c.inlet->x));
-    s.pressure =
-        out->number_or("pressure", c.fluid.p0, "outlet pressure, Pa, absolute (fluid.p0 included)");
-    s.velocity = out->choice("velocity", "momentum", {"momentum", "extrapolated"},
-                             "buffer velocity: by momentum (7), or extrapolated from upstream") ==
-                         "extrapolated"
-                     ? OutletVelocity::extrapolated
-                     : OutletVelocity::momentum;
-    if (c.fluid.p0 != 0.0 && s.velocity == OutletVelocity::momentum) {
-      // Measured on the airfoil at dx = 0.05 (18 Dec, 10 s ramp): with p0 = 25 and 100 Pa and the
-      // buffer moved by (7), the inlet's pressure settled at 22 and 47 Pa, below the outlet's,
-      // and cl fell from 0.785 to 0.71 and 0.59. The symmetric pressure term (7) acts on the
-      // absolute pressure, so the buffer's last rows, whose supports the end of the domain
-      // cuts, are pushed out at about 2 p0 / (rho h) and the buffer drains the channel.
-      out->fail("velocity",
-                fmt::format("must be \"extrapolated\" with a background pressure fluid.p0 = {} "
-                            "Pa: moved by (7), the buffer drains the channel; set "
-                            "outlet.velocity = \"extrapolated\" or fluid.p0 = 0",
+    s.pressure = out->number_or("pressure", 0.0, "outlet pressure, Pa");
+    if (c.fluid.p0 != 0.0) {
+      // Measured on the airfoil at dx = 0.05 (18 Dec): with p0 = 25 and 100 Pa and the outlet at
+      // p0, the inlet's pressure settled at 22 and 47 Pa, below the outlet's, the mean velocity
+      // upstream of the body (x = 3 m) was 3 % and 9 % RMS off the reference's, and cl fell from
+      // 0.785 to 0.71 and 0.59. Probably because the symmetric pressure term (7) acts on the
+      // absolute pressure and the open buffers' cut supports do not balance it. A buffer moved
+      // with the fluid upstream of it instead (tried 19 Dec) does not save p0 either: in the open
+      // channel at p0 = 2.5 rho u_max^2 the Poiseuille pressure drop vanished and the centre
+      // speed fell 7 % along the channel, and CFD3 at p0 = 8 000 Pa filled up by 20 % until a
+      // particle went through a wall (README, "Why CFD3 does not shed").
+      out->fail("pressure",
+                fmt::format("an [outlet] needs fluid.p0 = 0 (it is {} Pa): with a background "
+                            "pressure the open buffers drain or fill the channel; set "
+                            "fluid.p0 = 0 and give the outlet's pressure here",
                             c.fluid.p0));
     }
     c.outlet = s;

@@ -188,16 +188,10 @@ struct InletSpec {
 
 // Pressure outlet: fluid that crosses x enters a buffer of `layers` columns held at the
 // prescribed pressure, moving on under the momentum equation (7), and removed at its far end.
-// How an outlet buffer particle moves: with the momentum equation (7), or at the mean velocity
-// of the fluid in the buffer-wide slab upstream of the outlet plane at its height (a zero
-// gradient across the buffer).
-enum class OutletVelocity { momentum, extrapolated };
-
 struct OutletSpec {
   double x = 0.0, y_min = 0.0, y_max = 0.0;  // m
   int layers = 4;
-  double pressure = 0.0;  // Pa, absolute: it includes fluid.p0
-  OutletVelocity velocity = OutletVelocity::momentum;
+  double pressure = 0.0;  // Pa
 };
 
 // A force time series: the fluid's force on the named bodies, summed over their segments

@@ -209,26 +209,19 @@ TEST(CaseValidation, PoiseuilleBodyForceMustLieAlongThePlates) {
   EXPECT_NE(e.find("across"), std::string::npos) << e;
 }
 
-// A background pressure with an outlet buffer moved by (7) drained the airfoil's channel
-// (src/case/case.cpp): refused, naming the key and both fixes; with the extrapolated buffer
-// velocity it is accepted, and the outlet's pressure defaults to p0.
-TEST(CaseValidation, OutletMovedByMomentumRefusesABackgroundPressure) {
+// A background pressure with a pressure outlet drained the airfoil's channel (src/case/case.cpp):
+// refused, naming both keys.
+TEST(CaseValidation, OutletRefusesABackgroundPressure) {
   const std::string file = std::string(GHOSTFSI_SOURCE_DIR) + "/cases/open_channel.toml";
   EXPECT_NO_THROW(ghostfsi::load_case_file(file, {"fluid.p0=0"}));
   try {
     ghostfsi::load_case_file(file, {"fluid.p0=10"});
-    ADD_FAILURE() << "fluid.p0 = 10 with an [outlet] moved by (7) was accepted";
+    ADD_FAILURE() << "fluid.p0 = 10 with an [outlet] was accepted";
   } catch (const CaseError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("outlet.velocity"), std::string::npos) << m;
-    EXPECT_NE(m.find("extrapolated"), std::string::npos) << m;
     EXPECT_NE(m.find("fluid.p0 = 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("outlet"), std::string::npos) << m;
   }
-  const ghostfsi::Case c =
-      ghostfsi::load_case_file(file, {"fluid.p0=10", "outlet.velocity=extrapolated"});
-  ASSERT_TRUE(c.outlet);
-  EXPECT_EQ(c.outlet->velocity, ghostfsi::OutletVelocity::extrapolated);
-  EXPECT_EQ(c.outlet->pressure, 0.0);  // the file gives it: absolute, not p0 + 0
 }
 
 // Every case file shipped in cases/, so a new one is checked without being listed here.

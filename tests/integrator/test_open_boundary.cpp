@@ -94,22 +94,5 @@ TEST(OpenBoundary, SteadyMassFluxesThroughInletAndOutletAgree) {
   EXPECT_EQ(number("backflow_mass"), 0.0);
 }
 
-// With a background pressure the outlet buffer moves with the fluid that reaches it
-// (outlet.velocity = "extrapolated"): nothing drains, and the fluxes agree to the same 1 %
-// (measured 0.6 % at p0 = 100 Pa, 2.5 rho (1.5 U)^2).
-TEST(OpenBoundary, ExtrapolatedOutletHoldsABackgroundPressure) {
-  Simulation sim(
-      open_channel({"fluid.dx=0.02", "time.t_end=6", "analysis.flux_t_from=2", "fluid.p0=100",
-                    "outlet.pressure=100", "outlet.velocity=\"extrapolated\""}));
-  sim.initialise();
-  while (!sim.finished()) sim.step();
-  io::Summary s;
-  sim.add_analysis(s);
-  auto number = [&](const char* key) { return std::get<double>(*s.find(key)); };
-  const double in = number("inflow_rate"), out = number("outflow_rate");
-  EXPECT_NEAR(out / in, 1.0, 0.01);
-  EXPECT_NEAR(in / (1000.0 * 0.2 * 0.41), 1.0, 0.01);
-}
-
 }  // namespace
 }  // namespace ghostfsi
