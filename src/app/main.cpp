@@ -48,7 +48,9 @@ void print_scene(const ghostfsi::Case& c, const ghostfsi::Simulation& sim) {
   fmt::print(
       "passes      fluid: continuity (6), pressure (7){}{}{}{}; density filter (14): {}\n",
       f.alpha_pi > 0 ? ", artificial viscosity (8)" : "", f.nu > 0 ? ", laminar viscosity (9)" : "",
-      f.shifting_beta > 0 ? fmt::format(", displacement (12) beta = {}", f.shifting_beta) : "",
+      f.shifting_beta > 0 ? fmt::format(", displacement (12) beta = {}{}", f.shifting_beta,
+                                        f.shifting_velocity_correction ? " with (grad v) dr" : "")
+                          : "",
       f.tensile_control ? ", tensile control where p < 0" : "",
       f.density_filter_every > 0 ? fmt::format("every {} steps", f.density_filter_every)
                                  : std::string("off"));

@@ -90,6 +90,14 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   f.density_filter_every = static_cast<int>(every);
   f.shifting_beta =
       t.non_negative_or("shifting_beta", 0.0, "beta of the particle displacement (12)");
+  f.shifting_velocity_correction =
+      t.boolean_or("shifting_velocity_correction", false,
+                   "velocity of the displaced particle corrected by (grad v) dr");
+  if (f.shifting_velocity_correction && f.shifting_beta <= 0.0) {
+    t.fail("shifting_velocity_correction",
+           "corrects the displacement (12), which is off: set fluid.shifting_beta > 0 or drop "
+           "this key");
+  }
   f.tensile_control = t.boolean_or(
       "tensile_control", false, "pressure term (7) as a difference where p < 0 (Sun et al. 2018)");
   // A periodic box must hold a whole number of particle spacings or the lattice will not tile.

@@ -38,6 +38,9 @@ struct FluidSpec {
   // Tensile instability control (Sun et al. 2018): a particle at negative pressure takes the
   // pressure term of (7) as a difference, p_j - p_i, instead of a sum. Not the paper's.
   bool tensile_control = false;
+  // The displacement (12) takes the velocity of where it lands, v += (grad v) dr
+  // (src/sph/shift_correction.hpp). Not the paper's.
+  bool shifting_velocity_correction = false;
 
   [[nodiscard]] double h() const { return h_over_dx * dx; }
 };

@@ -30,6 +30,7 @@
 #include "sph/fluid_pass.hpp"
 #include "sph/initial_state.hpp"
 #include "sph/physics_dispatch.hpp"
+#include "sph/shift_correction.hpp"
 
 namespace ghostfsi {
 
@@ -279,7 +280,10 @@ void Simulation::evaluate_rates(double dt) {
   const double shift_scale = model_.beta * v_max_ * (dt > 0.0 ? dt : dt_next_);
   sph::compute_fluid_rates(case_.fluid.kernel, grid_, model_, in, out, shift_scale,
                            has_walls_ ? &walls_ : nullptr);
-  if (!has_walls_) return;
+  if (!has_walls_) {
+    correct_shift_velocity(in);
+    return;
+  }
   pass.emplace(timers_, PassTimers::wall_pass);
   ghost_ws_.filter_w.assign(n, 0.0);
   ghost_ws_.filter_dw.assign(n, 0.0);
@@ -298,6 +302,18 @@ void Simulation::evaluate_rates(double dt) {
   comm_->sum(ghost_ws_.seg_viscous_fx.data(), ghost_ws_.seg_viscous_fx.size());
   comm_->sum(ghost_ws_.seg_viscous_fy.data(), ghost_ws_.seg_viscous_fy.size());
   momentum_residual_max_ = std::max(momentum_residual_max_, momentum_residual());
+  correct_shift_velocity(in);
+}
+
+void Simulation::correct_shift_velocity(const sph::PairInputs& in) {
+  if (!model_.shift_velocity_correction) return;
+  const ScopedPass pass(timers_, PassTimers::fluid_pass);
+  const std::size_t n = s_.size();
+  shift_dvx_.resize(n);
+  shift_dvy_.resize(n);
+  sph::compute_shift_velocity_correction(case_.fluid.kernel, model_.h, grid_, in, s_.shift_x.data(),
+                                         s_.shift_y.data(), {shift_dvx_.data(), shift_dvy_.data()},
+                                         has_walls_ ? &walls_ : nullptr);
 }
 
 // (27) in sum: what the fluid gains from its pair and wall terms, sum m_i (a_i - g), and what
@@ -526,6 +542,16 @@ void Simulation::advance_fluid(double dt) {
     s_.vx[i] += half * s_.ax[i];
     s_.vy[i] += half * s_.ay[i];
     s_.rho[i] += half * s_.drho[i];
+  }
+  if (model_.shift_velocity_correction) {
+    // The displacement of this evaluation moves the particles in the next drift; their
+    // velocity follows now. Buffer particles are not displaced (impose_rates).
+#pragma omp parallel for schedule(static) if (static_cast <long>(n1) > parallel::kMinParallelStream)
+    for (std::size_t i = 0; i < n1; ++i) {
+      if (s_.zone[i] != sph::Zone::fluid) continue;
+      s_.vx[i] += shift_dvx_[i];
+      s_.vy[i] += shift_dvy_[i];
+    }
   }
 }
 

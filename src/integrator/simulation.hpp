@@ -117,6 +117,8 @@ class Simulation {
   void check_wall_density() const;
   void apply_segment_forces_to_structure();
   void evaluate_rates(double dt);
+  // (grad v) dr for the displacement (12) just evaluated, if the case asks for it.
+  void correct_shift_velocity(const sph::PairInputs& in);
   // Each owned particle's cost for the slab cuts: parallel.near_wall_weight in a cell near a
   // wall, 1 elsewhere; empty (cut by count) in a scene without walls.
   const std::vector<double>& slab_cost();
@@ -150,6 +152,8 @@ class Simulation {
   sph::FluidState s_;
   // Per-step scratch in sorted order: evaluation velocity and density, 1/rho, m/rho, p/rho^2.
   std::vector<double> vxe_, vye_, rhoe_, inv_rho_, vol_, p_over_rho2_;
+  // (grad v) dr of the displacement of the evaluation, for its step's last kick.
+  std::vector<double> shift_dvx_, shift_dvy_;
   sph::PermuteScratch reorder_scratch_;
   std::vector<double> cost_;       // slab_cost()
   sph::FluidState gathered_;       // rank 0's copy of every rank's particles, for output

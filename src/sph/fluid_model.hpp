@@ -18,6 +18,7 @@ struct FluidModel {
   // Where p_i < 0, (7) takes p_j - p_i: the pair sum of the pressures pulls particles
   // together at negative pressure (the tensile instability); their difference does not.
   bool tensile_control = false;
+  bool shift_velocity_correction = false;  // v += (grad v) dr with the displacement (12)
 
   // The particle's own share in the pressure factor of (7): P_i, or -P_i under the control.
   [[nodiscard]] double own_pressure_share(double p_over_rho2) const {
@@ -43,6 +44,7 @@ inline FluidModel make_fluid_model(const FluidSpec& f) {
   m.gy = f.body_force[1];
   m.beta = f.shifting_beta;
   m.tensile_control = f.tensile_control;
+  m.shift_velocity_correction = f.shifting_velocity_correction && f.shifting_beta > 0.0;
   return m;
 }
 

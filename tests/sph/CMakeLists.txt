@@ -1,1 +1,2 @@
-ghostfsi_add_test(test_sph SOURCES test_kernels.cpp test_geometry_and_rules.cpp)
+ghostfsi_add_test(test_sph SOURCES test_kernels.cpp test_geometry_and_rules.cpp
+                  test_shift_correction.cpp)
