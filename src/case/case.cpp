@@ -321,10 +321,10 @@ void parse_open_boundaries(const Table& root, Case& c) {
       // upstream of the body (x = 3 m) was 3 % and 9 % RMS off the reference's, and cl fell from
       // 0.785 to 0.71 and 0.59. Probably because the symmetric pressure term (7) acts on the
       // absolute pressure and the open buffers' cut supports do not balance it. A buffer moved
-      // with the fluid upstream of it instead (tried 19 Dec) does not save p0 either: in the open
-      // channel at p0 = 2.5 rho u_max^2 the Poiseuille pressure drop vanished and the centre
-      // speed fell 7 % along the channel, and CFD3 at p0 = 8 000 Pa filled up by 20 % until a
-      // particle went through a wall (README, "Why CFD3 does not shed").
+      // with the fluid upstream of it instead (tried later on 18 Dec) does not save p0 either: in
+      // the open channel at p0 = 2.5 rho U^2 the Poiseuille pressure drop vanished and the
+      // centre speed fell 7 % along the channel, and CFD3 at p0 = 8 000 Pa filled up by 14 %
+      // until a particle went through a wall (README, "Why CFD3 does not shed").
       out->fail("pressure",
                 fmt::format("an [outlet] needs fluid.p0 = 0 (it is {} Pa): with a background "
                             "pressure the open buffers drain or fill the channel; set "
