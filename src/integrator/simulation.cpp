@@ -309,8 +309,9 @@ void Simulation::correct_shift_velocity(const sph::PairInputs& in) {
   if (!model_.shift_velocity_correction) return;
   const ScopedPass pass(timers_, PassTimers::fluid_pass);
   const std::size_t n = s_.size();
-  shift_dvx_.resize(n);
-  shift_dvy_.resize(n);
+  // Zero first: the pass writes owned particles only, and the last kick runs over the halo too.
+  shift_dvx_.assign(n, 0.0);
+  shift_dvy_.assign(n, 0.0);
   sph::compute_shift_velocity_correction(case_.fluid.kernel, model_.h, grid_, in, s_.shift_x.data(),
                                          s_.shift_y.data(), {shift_dvx_.data(), shift_dvy_.data()},
                                          has_walls_ ? &walls_ : nullptr);
