@@ -24,6 +24,11 @@ struct FluidModel {
   [[nodiscard]] double own_pressure_share(double p_over_rho2) const {
     return tensile_control && p_over_rho2 < 0.0 ? -p_over_rho2 : p_over_rho2;
   }
+  // What a boundary pass adds times sum_k m_k grad W_ik to turn the sums with its boundary
+  // particles into the differences the control asks for: 2 P_i where it acts, else 0.
+  [[nodiscard]] double boundary_tensile_share(double p_over_rho2) const {
+    return p_over_rho2 - own_pressure_share(p_over_rho2);
+  }
 
   [[nodiscard]] bool viscous() const { return nu > 0.0; }
   [[nodiscard]] bool artificial_viscosity() const { return alpha > 0.0; }
