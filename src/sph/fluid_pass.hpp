@@ -50,6 +50,26 @@ struct NoSight {
   static bool blocked(const Near&, kernels::Vec2, kernels::Vec2) { return false; }
 };
 
+// pair(j, dx, dy, r2) for every neighbour j of i within rc whose line of sight to i crosses no
+// wall segment, with dx = x_i - x_j.
+template <class Sight, class Pair>
+GHOSTFSI_FORCE_INLINE void for_each_visible_neighbour(const Sight& sight,
+                                                      const parallel::CellRange* ranges, int nr,
+                                                      const double* x, const double* y,
+                                                      std::uint32_t i, double rc2, Pair&& pair) {
+  [[maybe_unused]] typename Sight::Near walls_near;
+  if constexpr (Sight::active) sight.gather(x[i], y[i], walls_near);
+  parallel::for_each_neighbour(
+      ranges, nr, x, y, x[i], y[i], rc2,
+      [&](std::uint32_t j, double dx, double dy, double r2) GHOSTFSI_INLINE_LAMBDA {
+        if constexpr (Sight::active) {
+          const kernels::Vec2 xi{x[i], y[i]};
+          if (walls_near.n > 0 && Sight::blocked(walls_near, xi, {xi.x - dx, xi.y - dy})) return;
+        }
+        pair(j, dx, dy, r2);
+      });
+}
+
 template <class Kernel, bool Viscous, bool ArtVisc, bool Shift, class Sight = NoSight>
 void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const FluidModel& model,
                 const PairInputs& in, const PairOutputs& out, double shift_scale,
@@ -68,15 +88,9 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
     double acc_x = 0.0, acc_y = 0.0, div = 0.0;
     double sh_x = 0.0, sh_y = 0.0, r_sum = 0.0;
     int n_near = 0;
-    [[maybe_unused]] typename Sight::Near walls_near;
-    if constexpr (Sight::active) sight.gather(in.x[i], in.y[i], walls_near);
-    parallel::for_each_neighbour(
-        ranges, nr, in.x, in.y, in.x[i], in.y[i], rc2,
+    for_each_visible_neighbour(
+        sight, ranges, nr, in.x, in.y, i, rc2,
         [&](std::uint32_t j, double dx, double dy, double r2) GHOSTFSI_INLINE_LAMBDA {
-          if constexpr (Sight::active) {
-            const kernels::Vec2 xi{in.x[i], in.y[i]};
-            if (walls_near.n > 0 && Sight::blocked(walls_near, xi, {xi.x - dx, xi.y - dy})) return;
-          }
           const double r = std::sqrt(r2);
           const double inv_r = 1.0 / r;
           const double F = kernel.f(r, inv_r);

@@ -34,27 +34,20 @@ void shift_velocity_correction(const Kernel& kernel, const parallel::CellGrid& g
         // -G and -B, from (v_i - v_j) and (x_i - x_j) with grad_i W = (x_i - x_j) F.
         double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0;
         double bxx = 0.0, bxy = 0.0, byy = 0.0;
-        [[maybe_unused]] typename Sight::Near walls_near;
-        if constexpr (Sight::active) sight.gather(in.x[i], in.y[i], walls_near);
-        parallel::for_each_neighbour(
-            ranges, nr, in.x, in.y, in.x[i], in.y[i], rc2,
-            [&](std::uint32_t j, double dx, double dy, double r2) GHOSTFSI_INLINE_LAMBDA {
-              if constexpr (Sight::active) {
-                const kernels::Vec2 xi{in.x[i], in.y[i]};
-                if (walls_near.n > 0 && Sight::blocked(walls_near, xi, {xi.x - dx, xi.y - dy}))
-                  return;
-              }
-              const double r = std::sqrt(r2);
-              const double vf = in.vol[j] * kernel.f(r, 1.0 / r);
-              const double dvx = vxi - in.vx[j], dvy = vyi - in.vy[j];
-              gxx += vf * dvx * dx;
-              gxy += vf * dvx * dy;
-              gyx += vf * dvy * dx;
-              gyy += vf * dvy * dy;
-              bxx += vf * dx * dx;
-              bxy += vf * dx * dy;
-              byy += vf * dy * dy;
-            });
+        for_each_visible_neighbour(sight, ranges, nr, in.x, in.y, i, rc2,
+                                   [&](std::uint32_t j, double dx, double dy, double r2)
+                                       GHOSTFSI_INLINE_LAMBDA {
+                                         const double r = std::sqrt(r2);
+                                         const double vf = in.vol[j] * kernel.f(r, 1.0 / r);
+                                         const double dvx = vxi - in.vx[j], dvy = vyi - in.vy[j];
+                                         gxx += vf * dvx * dx;
+                                         gxy += vf * dvx * dy;
+                                         gyx += vf * dvy * dx;
+                                         gyy += vf * dvy * dy;
+                                         bxx += vf * dx * dx;
+                                         bxy += vf * dx * dy;
+                                         byy += vf * dy * dy;
+                                       });
         const double det = bxx * byy - bxy * bxy;
         // B is -I for a full support on a lattice; a particle with a sliver of one (a few
         // neighbours on a line) has no gradient to speak of and keeps its velocity.
