@@ -26,21 +26,13 @@ void correct_density_with(const Kernel& k, const parallel::CellGrid& grid, doubl
         // The particle itself and its wall particles' sums, then its fluid neighbours.
         double num = wall_dw != nullptr ? wall_dw[i] : 0.0;
         double den = w0 * m[i] / rhoi + (wall_w != nullptr ? wall_w[i] : 0.0);
-        [[maybe_unused]] typename Sight::Near walls_near;
-        if constexpr (Sight::active) sight.gather(x[i], y[i], walls_near);
-        parallel::for_each_neighbour(
-            ranges, nr, x, y, x[i], y[i], rc2,
-            [&](std::uint32_t j, double dx, double dy, double r2) GHOSTFSI_INLINE_LAMBDA {
-              if constexpr (Sight::active) {
-                const kernels::Vec2 xi{x[i], y[i]};
-                if (walls_near.n > 0 && Sight::blocked(walls_near, xi, {xi.x - dx, xi.y - dy})) {
-                  return;
-                }
-              }
-              const double w = k.w(std::sqrt(r2)) * m[j] / rho[j];
-              num += (rhoi - rho[j]) * w;
-              den += w;
-            });
+        for_each_visible_neighbour(sight, ranges, nr, x, y, i, rc2,
+                                   [&](std::uint32_t j, double, double, double r2)
+                                       GHOSTFSI_INLINE_LAMBDA {
+                                         const double w = k.w(std::sqrt(r2)) * m[j] / rho[j];
+                                         num += (rhoi - rho[j]) * w;
+                                         den += w;
+                                       });
         rho_out[i] = rhoi - omega * num / den;  // (14)
       });
 }
