@@ -1064,6 +1064,16 @@ io::Summary Simulation::run(const RunOptions& opt) {
     if (opt.restart_dir) {
       load_checkpoint(*opt.restart_dir / "checkpoint.h5");
       fields.resume(frame_times_, frame_steps_, frame_counts_);
+      if (root) {
+        const std::size_t missing = fields.adopt_frames(*opt.restart_dir);
+        if (missing > 0) {
+          std::fprintf(stderr,
+                       "ghostfsi: warning: %zu of the %zu field frames before the checkpoint are "
+                       "not in %s/fields; fields.h5 in %s lists them but cannot open them\n",
+                       missing, frame_times_.size(), opt.restart_dir->string().c_str(),
+                       out.string().c_str());
+        }
+      }
       probes.resume(probe_rows_);
       last_fields_t = frame_times_.empty() ? -1.0 : frame_times_.back();
       // Rebin so probes and analysis see the restored order (binning is stable: no reorder).

@@ -108,6 +108,25 @@ void FieldWriter::write(const sph::FluidState& s, const fem::Structure* structur
   write_xdmf();
 }
 
+std::size_t FieldWriter::adopt_frames(const fs::path& source_dir) const {
+  std::error_code same_ec;
+  if (fs::equivalent(source_dir, dir_, same_ec)) return 0;
+  std::size_t missing = 0;
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    const fs::path from = source_dir / frame_name(k);
+    const fs::path to = dir_ / frame_name(k);
+    if (!fs::exists(from)) {
+      ++missing;
+      continue;
+    }
+    fs::remove(to);
+    std::error_code link_ec;
+    fs::create_hard_link(from, to, link_ec);
+    if (link_ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  }
+  return missing;
+}
+
 void FieldWriter::remove_frames_after_last() const {
   for (std::size_t k = times_.size();; ++k) {
     const fs::path f = dir_ / frame_name(k);

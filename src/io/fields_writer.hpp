@@ -24,6 +24,10 @@ class FieldWriter {
   // Frames written before a checkpoint, so a restart continues the same sequence.
   void resume(std::vector<double> times, std::vector<std::int64_t> steps,
               std::vector<std::int64_t> counts);
+  // On a restart into another folder: the frames written before the checkpoint, taken from the
+  // folder that wrote it (hard links where the file system allows, else copies), so that the
+  // index links only files of this folder. Returns how many of them that folder no longer holds.
+  [[nodiscard]] std::size_t adopt_frames(const std::filesystem::path& source_dir) const;
   // Deletes frame files numbered past the frames written so far: left by an earlier, longer run
   // into the same folder, or by the part of a run after the checkpoint it restarts from.
   void remove_frames_after_last() const;
