@@ -213,26 +213,15 @@ TEST(Outputs, CaseErrorExitsWithCodeTwoAndTouchesNothing) {
 TEST(Outputs, RestartIntoAnotherFolderKeepsEveryFrameReadable) {
   const fs::path first = fresh_dir("adopt_first");
   const fs::path second = fresh_dir("adopt_second");
-  const std::vector<std::string> common{GHOSTFSI_EXE, "run",
-                                        tg_case,      "--quiet",
-                                        "--set",      "fluid.dx=0.05",
-                                        "--set",      "output.fields_every=0.1",
-                                        "--set",      "output.checkpoint_every=0.1"};
-  auto with = [&](std::vector<std::string> extra) {
-    std::vector<std::string> a = common;
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-  };
-  ASSERT_EQ(run_to_end(with({"--out", first.string(), "--set", "time.t_end=0.2"})), 0);
-  ASSERT_EQ(run_to_end(with({"--out", second.string(), "--set", "time.t_end=0.3", "--restart",
-                             first.string()})),
+  ASSERT_EQ(run_to_end(tg_run(first, {"--set", "time.t_end=0.2"})), 0);
+  ASSERT_EQ(run_to_end(tg_run(second, {"--set", "time.t_end=0.3", "--restart", first.string()})),
             0);
   ghostfsi::io::H5File idx((second / "fields.h5").string(), ghostfsi::io::H5File::Mode::read);
   const auto times = idx.read_doubles("time");
   ASSERT_EQ(times.size(), 4U);  // t = 0, 0.1, 0.2 from the first run, 0.3 from the second
   for (std::size_t k = 0; k < times.size(); ++k) {
     const std::string frame = "frame_00000" + std::to_string(k) + "/p";
-    EXPECT_EQ(idx.read_doubles(frame).size(), 400U) << frame;
+    EXPECT_EQ(idx.read_doubles(frame).size(), 3600U) << frame;  // 60 x 60 at dx = 1/60
   }
   fs::remove_all(first);
   fs::remove_all(second);
