@@ -75,8 +75,9 @@ void BM_FluidPass(benchmark::State& state) {
                                      inv_rho.data(), vol.data(), pr2.data()};
   const ghostfsi::sph::PairOutputs out{s.ax.data(), s.ay.data(), s.drho.data(), s.shift_x.data(),
                                        s.shift_y.data()};
+  ghostfsi::sph::FluidPassScratch scratch;
   for (auto _ : state) {
-    ghostfsi::sph::compute_fluid_rates(c.fluid.kernel, sim.grid(), model, in, out, 1e-5);
+    ghostfsi::sph::compute_fluid_rates(c.fluid.kernel, sim.grid(), model, in, out, 1e-5, scratch);
     benchmark::ClobberMemory();
   }
   state.counters["ns_per_particle"] =

@@ -96,6 +96,26 @@ void CellGrid::drop_halo() {
 int CellGrid::neighbour_ranges(int ix, int iy, CellRange* out) const {
   ShiftedCell cells[9];
   const int n = neighbour_cells(ix, iy, cells);
+  const int owned = owned_ranges_of(cells, n, out);
+  return has_halo_ ? owned + halo_ranges_of(cells, n, out + owned) : owned;
+}
+
+int CellGrid::forward_ranges(int ix, int iy, CellRange* out) const {
+  static constexpr int kForward[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  ShiftedCell cells[5];
+  int n = 0;
+  for (const auto& d : kForward) n += static_cast<int>(shifted_cell(ix, iy, d[0], d[1], cells[n]));
+  return owned_ranges_of(cells, n, out);
+}
+
+int CellGrid::halo_ranges(int ix, int iy, CellRange* out) const {
+  if (!has_halo_) return 0;
+  ShiftedCell cells[9];
+  const int n = neighbour_cells(ix, iy, cells);
+  return halo_ranges_of(cells, n, out);
+}
+
+int CellGrid::owned_ranges_of(const ShiftedCell* cells, int n, CellRange* out) const {
   int count = 0;
   for (int q = 0; q < n; ++q) {
     const ShiftedCell& c = cells[q];
@@ -107,13 +127,16 @@ int CellGrid::neighbour_ranges(int ix, int iy, CellRange* out) const {
     }
     out[count++] = {start_[c.cell], start_[c.cell + 1], c.shift_x, c.shift_y};
   }
-  if (!has_halo_) return count;
-  const int owned = count;
+  return count;
+}
+
+int CellGrid::halo_ranges_of(const ShiftedCell* cells, int n, CellRange* out) const {
+  int count = 0;
   for (int q = 0; q < n; ++q) {
     const ShiftedCell& c = cells[q];
     const std::uint32_t b = halo_start_[c.cell], e = halo_start_[c.cell + 1];
     if (b == e) continue;
-    if (count > owned && out[count - 1].end == b && out[count - 1].shift_x == c.shift_x &&
+    if (count > 0 && out[count - 1].end == b && out[count - 1].shift_x == c.shift_x &&
         out[count - 1].shift_y == c.shift_y) {
       out[count - 1].end = e;  // the halo is sorted row-major too
       continue;
@@ -123,28 +146,30 @@ int CellGrid::neighbour_ranges(int ix, int iy, CellRange* out) const {
   return count;
 }
 
+bool CellGrid::shifted_cell(int ix, int iy, int di, int dj, ShiftedCell& out) const {
+  int i = ix + di, j = iy + dj;
+  double sx = 0.0, sy = 0.0;
+  if (j < 0 || j >= ny_) {
+    if (!spec_.periodic_y) return false;
+    const double ly = spec_.y_max - spec_.y_min;
+    sy = j < 0 ? -ly : ly;
+    j = j < 0 ? j + ny_ : j - ny_;
+  }
+  if (i < 0 || i >= nx_) {
+    if (!spec_.periodic_x) return false;
+    const double lx = spec_.x_max - spec_.x_min;
+    sx = i < 0 ? -lx : lx;
+    i = i < 0 ? i + nx_ : i - nx_;
+  }
+  out = {j * nx_ + i, sx, sy};
+  return true;
+}
+
 int CellGrid::neighbour_cells(int ix, int iy, ShiftedCell* out) const {
-  const double lx = spec_.x_max - spec_.x_min;
-  const double ly = spec_.y_max - spec_.y_min;
   int count = 0;
   for (int dj = -1; dj <= 1; ++dj) {
-    int j = iy + dj;
-    double sy = 0.0;
-    if (j < 0 || j >= ny_) {
-      if (!spec_.periodic_y) continue;
-      sy = j < 0 ? -ly : ly;
-      j = j < 0 ? j + ny_ : j - ny_;
-    }
-    for (int di = -1; di <= 1; ++di) {
-      int i = ix + di;
-      double sx = 0.0;
-      if (i < 0 || i >= nx_) {
-        if (!spec_.periodic_x) continue;
-        sx = i < 0 ? -lx : lx;
-        i = i < 0 ? i + nx_ : i - nx_;
-      }
-      out[count++] = {j * nx_ + i, sx, sy};
-    }
+    for (int di = -1; di <= 1; ++di)
+      count += static_cast<int>(shifted_cell(ix, iy, di, dj, out[count]));
   }
   return count;
 }

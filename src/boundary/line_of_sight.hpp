@@ -56,9 +56,16 @@ struct WallSight {
     }
     return true;
   }
+  // The two points are put in one order first, so that i and j, asking about the same two
+  // points, compute the same numbers. A lattice row can put a particle on a wall's line and the
+  // line to a neighbour through a node (the open channel at dx = 0.02); there the sign of an
+  // orientation is round-off, and a pair cut from one side only broke the balance of momentum
+  // (a residual of 0.05 there) wherever a pair is evaluated from both sides (across ranks).
   GHOSTFSI_FORCE_INLINE static bool blocked(const Near& near, kernels::Vec2 xi, kernels::Vec2 xj) {
+    const bool i_first = xi.x < xj.x || (xi.x == xj.x && xi.y < xj.y);
+    const kernels::Vec2 p = i_first ? xi : xj, q = i_first ? xj : xi;
     for (int k = 0; k < near.n; ++k) {
-      if (crosses(xi, xj, near.segs[k])) return true;
+      if (crosses(p, q, near.segs[k])) return true;
     }
     return false;
   }

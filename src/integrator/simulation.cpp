@@ -278,7 +278,7 @@ void Simulation::evaluate_rates(double dt) {
     out.shift_factor = shift_factor_.data();
   }
   const double shift_scale = model_.beta * v_max_ * (dt > 0.0 ? dt : dt_next_);
-  sph::compute_fluid_rates(case_.fluid.kernel, grid_, model_, in, out, shift_scale,
+  sph::compute_fluid_rates(case_.fluid.kernel, grid_, model_, in, out, shift_scale, fluid_scratch_,
                            has_walls_ ? &walls_ : nullptr);
   if (!has_walls_) {
     correct_shift_velocity(in);

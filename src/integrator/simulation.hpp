@@ -28,6 +28,7 @@
 #include "integrator/pass_timers.hpp"
 #include "io/summary.hpp"
 #include "sph/fluid_model.hpp"
+#include "sph/fluid_pass.hpp"
 #include "sph/fluid_state.hpp"
 
 namespace ghostfsi {
@@ -146,6 +147,7 @@ class Simulation {
   boundary::WallSegments walls_;
   boundary::GhostSettings ghost_settings_;
   boundary::GhostWorkspace ghost_ws_;
+  sph::FluidPassScratch fluid_scratch_;
   std::vector<double> p_eval_, shift_factor_;
   sph::FluidModel model_;
   parallel::CellGrid grid_;

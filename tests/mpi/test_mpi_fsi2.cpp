@@ -150,21 +150,20 @@ TEST(MpiOpenChannel, InflowAndOutflowAcrossRanksMatchSerial) {
         v == &d ? "decomposed" : (v == &s ? "serial" : "serial, reversed order"), (*v)[0], (*v)[1],
         (*v)[2], (*v)[3], (*v)[4], (*v)[5], (*v)[6]);
   }
-  std::printf("residual: decomposed - serial %.3g, reversed - serial %.3g (relative)\n",
-              (d[6] - s[6]) / s[6], (r[6] - s[6]) / s[6]);
   EXPECT_GT(s[0], 0.0);
   EXPECT_GT(s[1], 0.0);
   // Crossings are whole particles of one mass: the same particles, the same sums.
   EXPECT_EQ(d[0], s[0]);
   EXPECT_EQ(d[1], s[1]);
   EXPECT_EQ(d[4], s[4]);
-  // The momentum residual of this shortened scene is 0.052 in the serial solver as well (not
-  // examined here; the decomposition does not cause it): the ranks must give the same, to the
-  // round-off the run amplifies. It is a maximum over the evaluations, so it carries the
-  // trajectory's round-off: the serial solver in reversed order moves it by 5.5e-7 relative,
-  // the decomposition by 6.5e-7 (np 2) and 1.9e-6 (np 3) (18 Dec). Bound: ten times the
-  // serial solver's own sensitivity measured here, and never below 1e-9.
-  EXPECT_LE(std::abs(d[6] - s[6]), std::max(1e-9 * s[6], 10.0 * std::abs(r[6] - s[6])));
+  // The momentum residual is round-off, decomposed and serial alike (the bound of the serial
+  // FSI2 test). Until 18 Dec it was 0.052 here in the serial solver too: at dx = 0.02 a lattice
+  // row lies on the walls' line, and the line from such a particle to a neighbour can pass
+  // through a wall node, where the line-of-sight cut (boundary/line_of_sight.hpp) was decided by
+  // round-off, differently from the two sides of the pair. It is decided on one order of the
+  // two points now, and the fluid pass takes each pair once.
+  EXPECT_LT(s[6], 1e-12);
+  EXPECT_LT(d[6], 1e-12);
   for (int k : {2, 3, 5}) {
     // Sums that carry the run's amplified round-off: the serial solver against itself in
     // reversed order differs by 3.5e-5 relative (outflow integral: a particle's order decides

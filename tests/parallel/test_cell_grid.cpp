@@ -1,5 +1,6 @@
 // The cell-grid neighbour search against brute force on random points, periodic and not.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "ghostfsi/parallel/cell_grid.hpp"
 #include "ghostfsi/parallel/neighbour_loop.hpp"
+#include "ghostfsi/parallel/pair_once.hpp"
 
 namespace {
 
@@ -61,13 +63,50 @@ std::vector<std::pair<int, int>> with_grid(const std::vector<double>& x,
   return out;
 }
 
-void compare_on_random_points(bool px, bool py) {
+// The same pairs from the pass that takes each pair once (forward half stencil, rows in
+// colours), both orientations recorded: i's from its own loop, j's written by the thread that
+// holds i, which the colours make the only one writing j at that time.
+std::vector<std::pair<int, int>> with_pairs_once(const std::vector<double>& x,
+                                                 const std::vector<double>& y, double rc,
+                                                 const GridSpec& g, int threads) {
+  CellGrid grid(g);
+  EXPECT_TRUE(grid.bin(x.data(), y.data(), x.size()));
+  const auto& order = grid.order();
+  std::vector<double> xs(x.size()), ys(y.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    xs[k] = x[order[k]];
+    ys[k] = y[order[k]];
+  }
+  std::vector<std::vector<std::pair<int, int>>> per(x.size());
+  std::vector<int> used(threads, 0);
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  ghostfsi::parallel::for_each_particle_pairs_once(
+      grid, [](std::uint32_t, std::uint32_t) {},
+      [&](std::uint32_t i, const CellRange* f, int nf, const CellRange*, int) {
+        used[omp_get_thread_num()] = 1;
+        ghostfsi::parallel::for_each_neighbour(f, nf, xs.data(), ys.data(), xs[i], ys[i], rc * rc,
+                                               [&](std::uint32_t j, double, double, double) {
+                                                 per[i].emplace_back(int(order[i]), int(order[j]));
+                                                 per[j].emplace_back(int(order[j]), int(order[i]));
+                                               });
+      },
+      [](std::uint32_t, std::uint32_t) {});
+  omp_set_num_threads(before);
+  for (int t = 0; t < threads; ++t) EXPECT_EQ(used[t], 1) << "thread " << t << " took no row";
+  std::vector<std::pair<int, int>> out;
+  for (const auto& v : per) out.insert(out.end(), v.begin(), v.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void compare_on_random_points(bool px, bool py, double y_max = 0.65) {
   std::mt19937 rng(42);
   GridSpec g;
   g.x_min = -0.3;
   g.x_max = 0.7;
   g.y_min = 0.1;
-  g.y_max = 0.65;
+  g.y_max = y_max;
   g.min_cell = 0.08;
   g.periodic_x = px;
   g.periodic_y = py;
@@ -86,6 +125,7 @@ void compare_on_random_points(bool px, bool py) {
   const auto b = with_grid(x, y, g.min_cell, g);
   ASSERT_GT(a.size(), 10000U);
   EXPECT_EQ(a, b);
+  for (int threads : {1, 2, 3}) EXPECT_EQ(a, with_pairs_once(x, y, g.min_cell, g, threads));
 }
 
 TEST(CellGrid, MatchesBruteForceOpenBox) {
@@ -99,6 +139,11 @@ TEST(CellGrid, MatchesBruteForcePeriodicY) {
 }
 TEST(CellGrid, MatchesBruteForceDoublyPeriodic) {
   compare_on_random_points(true, true);
+}
+// Seven rows: the last row of a periodic y writes into row 0 and takes a colour of its own.
+TEST(CellGrid, MatchesBruteForcePeriodicYWithAnOddNumberOfRows) {
+  compare_on_random_points(false, true, 0.73);
+  compare_on_random_points(true, true, 0.73);
 }
 
 TEST(CellGrid, SortIsStableInsideACell) {

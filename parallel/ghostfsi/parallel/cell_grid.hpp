@@ -24,6 +24,8 @@ struct CellRange {
 };
 // 3 x 3 cells, each at most one range of owned points and one of halo points.
 inline constexpr int kMaxRanges = 18;
+// The forward half stencil: its 5 cells, owned points only.
+inline constexpr int kMaxForwardRanges = 5;
 
 class CellGrid {
  public:
@@ -64,6 +66,15 @@ class CellGrid {
   // many. Cells of one row that need no wrap are merged into one range (sorted row-major);
   // with a halo, its points in those cells follow as ranges of their own, empty ones left out.
   int neighbour_ranges(int ix, int iy, CellRange* out) const;
+  // The owned points of the forward half of the 3 x 3 stencil, for passes that take each pair
+  // once: cell (ix, iy) itself first (ranges[0] begins at its first point; the caller starts
+  // past i), then (ix + 1, iy) and (ix - 1 .. ix + 1, iy + 1). Over all cells every
+  // unordered pair of neighbouring cells appears once (three distinct cells per periodic
+  // direction, which the constructor demands). At most kMaxForwardRanges.
+  int forward_ranges(int ix, int iy, CellRange* out) const;
+  // The halo points of all 3 x 3 cells (none on one rank): a rank's pairs with them are taken
+  // from its own side only.
+  int halo_ranges(int ix, int iy, CellRange* out) const;
 
   // The (at most 9) cells around (ix, iy), each with the periodic shift of what it holds.
   struct ShiftedCell {
@@ -73,6 +84,12 @@ class CellGrid {
   int neighbour_cells(int ix, int iy, ShiftedCell* out) const;
 
  private:
+  // The cell (ix + di, iy + dj) with its periodic shift; false if it lies off a closed edge.
+  bool shifted_cell(int ix, int iy, int di, int dj, ShiftedCell& out) const;
+  // The owned points of cells, merged into one range where cells follow each other in a row.
+  int owned_ranges_of(const ShiftedCell* cells, int n, CellRange* out) const;
+  int halo_ranges_of(const ShiftedCell* cells, int n, CellRange* out) const;
+
   GridSpec spec_{};
   int nx_ = 0, ny_ = 0;
   double cx_ = 0.0, cy_ = 0.0, inv_cx_ = 0.0, inv_cy_ = 0.0;
