@@ -329,7 +329,7 @@ double Simulation::momentum_residual() const {
     const double ax = s_.ax[i] - model_.gx, ay = s_.ay[i] - model_.gy;
     px += s_.m[i] * ax;
     py += s_.m[i] * ay;
-    scale += s_.m[i] * std::hypot(ax, ay);
+    scale += s_.m[i] * std::sqrt(ax * ax + ay * ay);  // a diagnostic: no need for hypot's care
   }
   if (comm_->size() > 1) {
     double sums[3] = {px, py, scale};
