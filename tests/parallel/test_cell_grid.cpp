@@ -38,17 +38,20 @@ std::vector<std::pair<int, int>> brute_force(const std::vector<double>& x,
   return out;
 }
 
+// v in the grid's sorted order.
+std::vector<double> sorted(const std::vector<double>& v, const std::vector<std::uint32_t>& order) {
+  std::vector<double> out(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[order[k]];
+  return out;
+}
+
 std::vector<std::pair<int, int>> with_grid(const std::vector<double>& x,
                                            const std::vector<double>& y, double rc,
                                            const GridSpec& g) {
   CellGrid grid(g);
   EXPECT_TRUE(grid.bin(x.data(), y.data(), x.size()));
   const auto& order = grid.order();
-  std::vector<double> xs(x.size()), ys(y.size());
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    xs[k] = x[order[k]];
-    ys[k] = y[order[k]];
-  }
+  const std::vector<double> xs = sorted(x, order), ys = sorted(y, order);
   std::vector<std::vector<std::pair<int, int>>> per(x.size());
   ghostfsi::parallel::for_each_particle_by_cell(
       grid, [&](std::uint32_t i, const CellRange* r, int nr) {
@@ -72,11 +75,7 @@ std::vector<std::pair<int, int>> with_pairs_once(const std::vector<double>& x,
   CellGrid grid(g);
   EXPECT_TRUE(grid.bin(x.data(), y.data(), x.size()));
   const auto& order = grid.order();
-  std::vector<double> xs(x.size()), ys(y.size());
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    xs[k] = x[order[k]];
-    ys[k] = y[order[k]];
-  }
+  const std::vector<double> xs = sorted(x, order), ys = sorted(y, order);
   std::vector<std::vector<std::pair<int, int>>> per(x.size());
   std::vector<int> used(threads, 0);
   const int before = omp_get_max_threads();
