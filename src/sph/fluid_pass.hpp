@@ -1,8 +1,8 @@
 // The fluid-fluid pass: continuity (6), momentum (7) with (8) and (9), and the particle
 // displacement sums (12)-(13) over the cell grid, each pair evaluated once. It needs no
-// atomics and gives the same bits run after run on a given number of threads (the order of
-// the sums depends on how the particles are split between threads). The physics switches are
-// template parameters chosen once per scene.
+// atomics, and every particle's sums come in an order fixed by the cell rows alone, so it
+// gives the same bits on any number of threads (parallel/pair_once.hpp). The physics switches
+// are template parameters chosen once per scene.
 #pragma once
 
 #include <cmath>
