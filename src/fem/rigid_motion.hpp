@@ -25,15 +25,15 @@ struct RigidMotion {
 };
 
 struct Pose {
-  std::array<double, 2> d, d_dot;  // pivot translation and its rate
-  double theta, theta_dot;
+  std::array<double, 2> d, d_dot, d_ddot;  // pivot translation and its first two rates
+  double theta, theta_dot, theta_ddot;
 };
 
 [[nodiscard]] Pose pose_at(const RigidMotion& m, double t);
 
-// Position and velocity at time t of the material point (X, Y).
+// Position, velocity and acceleration at time t of the material point (X, Y).
 struct PointState {
-  double x, y, vx, vy;
+  double x, y, vx, vy, ax, ay;
 };
 [[nodiscard]] PointState place(const RigidMotion& m, const Pose& pose, double X, double Y);
 

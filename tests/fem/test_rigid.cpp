@@ -78,6 +78,10 @@ TEST(Rigid, SinusoidalOscillationVelocityIsTheTimeDerivative) {
   for (int i = 0; i < a.num_nodes(); ++i) {
     EXPECT_NEAR(b.vx()[i], (c.x()[i] - a.x()[i]) / (2 * h), 1e-7);
     EXPECT_NEAR(b.vy()[i], (c.y()[i] - a.y()[i]) / (2 * h), 1e-7);
+    // The acceleration the ghost pressure takes (tangential and centripetal parts): about
+    // 0.1 (2 pi 2)^2 0.05 = 0.8 m/s^2 at the ring, so 1e-6 is six digits of it.
+    EXPECT_NEAR(b.ax()[i], (c.vx()[i] - a.vx()[i]) / (2 * h), 1e-6);
+    EXPECT_NEAR(b.ay()[i], (c.vy()[i] - a.vy()[i]) / (2 * h), 1e-6);
   }
   // Back at the phase-shifted start after a whole period.
   Structure d(rigid_cylinder(m));
