@@ -64,6 +64,8 @@ Structure::Structure(const StructureSpec& spec)
   y_ = Y_;
   vx_.assign(n, 0.0);
   vy_.assign(n, 0.0);
+  ax_.assign(n, 0.0);
+  ay_.assign(n, 0.0);
   mass_.assign(n, 0.0);
   fint_x_.assign(n, 0.0);
   fint_y_.assign(n, 0.0);
@@ -162,6 +164,11 @@ void Structure::advance(double dt, double t) {
   for (int k = 0; k < n; ++k) substep(dt / n, t + k * (dt / n));
 }
 
+void Structure::set_acceleration_average(int n_steps) {
+  if (n_steps < 1) throw std::invalid_argument("structure: the acceleration average needs n >= 1");
+  acceleration_steps_ = n_steps;
+}
+
 void Structure::begin_step(double dt, double t) {
   const int n = substeps_for(dt, t);
   if (n == 0) return;
@@ -174,6 +181,13 @@ void Structure::begin_step(double dt, double t) {
   vx_half_ = vx_;
   vy_half_ = vy_;
   final_kick(h);
+  // The acceleration that last half kick applied, (f_ext(t) - f_int(t + dt)) / M + g, averaged
+  // exponentially over the last acceleration_steps_ steps (see set_acceleration_average).
+  const double two_over_h = 2.0 / h, w = 1.0 / acceleration_steps_;
+  for (int i : free_) {
+    ax_[i] += w * ((vx_[i] - vx_half_[i]) * two_over_h - ax_[i]);
+    ay_[i] += w * ((vy_[i] - vy_half_[i]) * two_over_h - ay_[i]);
+  }
 }
 
 void Structure::end_step() {
@@ -230,6 +244,8 @@ void Structure::place_prescribed(double t) {
     y_[i] = s.y;
     vx_[i] = s.vx;
     vy_[i] = s.vy;
+    ax_[i] = s.ax;
+    ay_[i] = s.ay;
   }
 }
 
@@ -408,16 +424,20 @@ std::vector<double> Structure::state() const {
   for (const auto& b : blocks_) {
     for (const auto& a : b.alpha) out.insert(out.end(), a.begin(), a.end());
   }
+  // Last, so a checkpoint written before they were kept still loads (they restart from zero).
+  out.insert(out.end(), ax_.begin(), ax_.end());
+  out.insert(out.end(), ay_.begin(), ay_.end());
   return out;
 }
 
 void Structure::set_state(const std::vector<double>& state) {
   std::size_t expected = 6 * x_.size();
   for (const auto& b : blocks_) expected += 4 * b.alpha.size();
-  if (state.size() != expected) {
+  const bool with_acceleration = state.size() == expected + 2 * x_.size();
+  if (state.size() != expected && !with_acceleration) {
     throw std::invalid_argument("structure: the checkpoint holds a different mesh (" +
                                 std::to_string(state.size()) + " values, expected " +
-                                std::to_string(expected) + ")");
+                                std::to_string(expected + 2 * x_.size()) + ")");
   }
   auto it = state.begin();
   for (auto* v : {&x_, &y_, &vx_, &vy_, &fint_x_, &fint_y_}) {
@@ -428,6 +448,14 @@ void Structure::set_state(const std::vector<double>& state) {
     for (auto& a : b.alpha) {
       std::copy(it, it + 4, a.begin());
       it += 4;
+    }
+  }
+  for (auto* v : {&ax_, &ay_}) {
+    if (with_acceleration) {
+      std::copy(it, it + static_cast<std::ptrdiff_t>(v->size()), v->begin());
+      it += static_cast<std::ptrdiff_t>(v->size());
+    } else {
+      std::fill(v->begin(), v->end(), 0.0);
     }
   }
   for (std::size_t b = 0; b < local_blocks_.size(); ++b) {

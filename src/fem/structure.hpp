@@ -30,7 +30,8 @@ class Structure {
   // external forces, drift to t + dt, internal forces there); the caller then sets the
   // external forces at t + dt (the fluid evaluated against the moved walls) and end_step
   // gives the last half kick with them. advance() gives the same state without the split. Between
-  // the two, vx() and vy() are the velocities at t + dt predicted with the old external forces.
+  // the two, vx() and vy() are the velocities at t + dt predicted with the old external forces,
+  // and ax(), ay() the accelerations that prediction used.
   void begin_step(double dt, double t);
   void end_step();
 
@@ -44,6 +45,14 @@ class Structure {
   const std::vector<double>& y0() const { return Y_; }
   const std::vector<double>& vx() const { return vx_; }
   const std::vector<double>& vy() const { return vy_; }
+  // Nodal accelerations: a prescribed node's from its motion at the time it was last placed; a
+  // free node's as predicted by begin_step, averaged exponentially over the last n steps
+  // (set_acceleration_average; zero before the first step). They are what the ghost pressure
+  // takes, and the average is there for it: with the raw prediction (n = 1) the FSI2 bar's
+  // surface nodes and the fluid beside them grew together, e-fold in about 0.05 s at dx = 0.01.
+  void set_acceleration_average(int n_steps);
+  const std::vector<double>& ax() const { return ax_; }
+  const std::vector<double>& ay() const { return ay_; }
   const std::vector<double>& mass() const { return mass_; }
   const std::vector<Segment>& segments() const { return segments_; }
   // Geometry of segment s on the current configuration (outward = into the fluid).
@@ -140,7 +149,7 @@ class Structure {
   std::vector<Body> bodies_;
   std::vector<ElementBlock> blocks_;
   InternalForcePass pass_;
-  std::vector<double> X_, Y_, x_, y_, vx_, vy_, mass_;
+  std::vector<double> X_, Y_, x_, y_, vx_, vy_, ax_, ay_, mass_;
   std::vector<double> fint_x_, fint_y_, fext_x_, fext_y_;
   std::vector<int> free_;        // deformable nodes integrated in time
   std::vector<int> prescribed_;  // clamped and rigid nodes, placed from their body's motion
@@ -152,6 +161,7 @@ class Structure {
   std::array<double, 2> gravity_;
   long passes_ = 0;
   int last_substeps_ = 0;
+  int acceleration_steps_ = 1;
   double pending_h_ = 0.0;                 // the sub-step begin_step left open for end_step
   std::vector<double> vx_half_, vy_half_;  // its half-step velocities
   // Distributed internal forces (distribute()): this rank's elements of each block, their

@@ -179,6 +179,25 @@ TEST(Dynamics, FreeBodyFallsExactlyUnderGravity) {
   }
 }
 
+// Between begin_step and end_step the nodes carry the acceleration of their predicted
+// velocity, which the ghost pressure takes: a free body under gravity and nodal forces
+// F_i = m_i b (a uniform load, so it does not deform) has g + b, whatever the sub-step count.
+TEST(Dynamics, PredictedAccelerationIsGravityPlusForceOverMass) {
+  StructureSpec spec = cantilever(4, 2);
+  spec.bodies[0].clamped.clear();
+  spec.gravity = {0.0, -2.0};
+  Structure s(spec);
+  for (int i = 0; i < s.num_nodes(); ++i) s.fext_x()[i] = 0.5 * s.mass()[i];
+  const double dt = 2.5 * s.critical_dt() / s.safety();
+  s.begin_step(dt, 0.0);
+  EXPECT_GT(s.last_substeps(), 1);
+  for (int i = 0; i < s.num_nodes(); ++i) {
+    EXPECT_NEAR(s.ax()[i], 0.5, 1e-9) << i;
+    EXPECT_NEAR(s.ay()[i], -2.0, 1e-9) << i;
+  }
+  s.end_step();
+}
+
 TEST(Dynamics, AdvanceSubCyclesWithCeilOfTheRatio) {
   Structure s(cantilever(10, 2));
   const double dtc = s.critical_dt();
