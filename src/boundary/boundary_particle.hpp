@@ -26,15 +26,22 @@
 namespace ghostfsi::boundary::detail {
 
 // Pressure and density of a boundary particle at offset (dxk, dyk) from the particle it takes
-// its state from, in the hydrostatic state about it: p_k = p + rho0 g.(x_k - x) (29) and
-// rho_k = rho + (p_k - p)/c^2 (28); with no body force they reduce to p_k = p, rho_k = rho (23).
+// its state from, in the hydrostatic state about it under the acceleration field (gx, gy):
+// p_k = p + rho0 g.(x_k - x) (29) and rho_k = rho + (p_k - p)/c^2 (28); with no body force
+// they reduce to p_k = p, rho_k = rho (23). Next to a wall accelerating at a_wall the field is
+// g - a_wall: the fluid there must accelerate with the wall, which takes that gradient.
 struct BoundaryState {
   double p, rho;
 };
 GHOSTFSI_FORCE_INLINE BoundaryState hydrostatic_state(double p, double rho, double dxk, double dyk,
+                                                      double gx, double gy,
                                                       const sph::FluidModel& m) {
-  const double dp = m.rho0 * (m.gx * dxk + m.gy * dyk);
+  const double dp = m.rho0 * (gx * dxk + gy * dyk);
   return {p + dp, rho + dp / m.c2};
+}
+GHOSTFSI_FORCE_INLINE BoundaryState hydrostatic_state(double p, double rho, double dxk, double dyk,
+                                                      const sph::FluidModel& m) {
+  return hydrostatic_state(p, rho, dxk, dyk, m.gx, m.gy, m);
 }
 
 // Free slip: the boundary particle keeps the tangential velocity relative to the wall and

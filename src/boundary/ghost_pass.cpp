@@ -42,6 +42,7 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
   std::vector<std::int64_t> failed_id(ws.ghosts.size(), -1);
   std::vector<std::string> failure(ws.ghosts.size());
   std::size_t near = 0, made = 0;
+  const bool wall_acceleration = set.wall_acceleration && walls.accelerates();
   detail::clear_segment_buffers(ws);
 #pragma omp parallel reduction(+ : near, made) \
     if (static_cast<long>(grid.cell_end(ncell - 1)) > parallel::kMinParallelPairs)
@@ -94,7 +95,14 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           const double r2 = dx * dx + dy * dy;
           if (r2 >= R * R || r2 == 0.0) continue;
           const kernels::GhostSegment& seg = cands[g.segment];
-          const detail::BoundaryState gs = detail::hydrostatic_state(pi.p, pi.rho, -dx, -dy, model);
+          double gx = model.gx, gy = model.gy;
+          if (wall_acceleration) {
+            const kernels::Vec2 aw = walls.acceleration_at(seg.id, g.t_foot);
+            gx -= aw.x;
+            gy -= aw.y;
+          }
+          const detail::BoundaryState gs =
+              detail::hydrostatic_state(pi.p, pi.rho, -dx, -dy, gx, gy, model);  // (28)-(29)
           const kernels::Vec2 vm = kernels::wall_velocity_at(seg, g.t_foot);
           kernels::Vec2 vk;
           if (no_slip[g.segment]) {

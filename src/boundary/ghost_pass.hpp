@@ -25,6 +25,9 @@ struct GhostSettings {
   // differences and the constant part is taken from the fluid's own sum, so that a uniform
   // pressure exerts no force on a near-wall particle (boundary.ghost_pressure = "consistent").
   bool consistent_pressure = false;
+  // The ghosts' hydrostatic offset (29) uses g - a_wall, a_wall interpolated along the segment
+  // like its velocity (boundary.wall_acceleration).
+  bool wall_acceleration = true;
 };
 
 // Per-thread storage, sized once per scene; the mirror pass uses all of it but the ghosts.

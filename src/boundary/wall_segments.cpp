@@ -8,7 +8,10 @@ namespace ghostfsi::boundary {
 void WallSegments::update(const fem::Structure& st, const std::vector<Slip>& slip_of_body) {
   const auto& segs = st.segments();
   const auto &x = st.x(), &y = st.y(), &vx = st.vx(), &vy = st.vy();
+  const auto &ax = st.ax(), &ay = st.ay();
   segs_.resize(segs.size());
+  accel_.resize(segs.size());
+  accelerates_ = false;
   slip_.resize(segs.size());
   body_.resize(segs.size());
   for (std::size_t k = 0; k < segs.size(); ++k) {
@@ -18,6 +21,9 @@ void WallSegments::update(const fem::Structure& st, const std::vector<Slip>& sli
                 {vx[s.a], vy[s.a]},
                 {vx[s.b], vy[s.b]},
                 static_cast<std::int32_t>(k)};
+    accel_[k] = {ax[s.a], ay[s.a], ax[s.b], ay[s.b]};
+    accelerates_ =
+        accelerates_ || ax[s.a] != 0.0 || ay[s.a] != 0.0 || ax[s.b] != 0.0 || ay[s.b] != 0.0;
     slip_[k] = slip_of_body[s.body];
     body_[k] = s.body;
   }

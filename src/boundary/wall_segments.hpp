@@ -3,6 +3,7 @@
 // goes into every cell its bounding box touches), with the slip condition of its body.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +31,13 @@ class WallSegments {
   [[nodiscard]] std::size_t size() const { return segs_.size(); }
   [[nodiscard]] Slip slip(int s) const { return slip_[s]; }
   [[nodiscard]] int body(int s) const { return body_[s]; }
+  // Acceleration of segment s's wall at parameter t from a to b (its nodes' as the structure
+  // last gave them, interpolated like the velocity), and whether any segment accelerates.
+  [[nodiscard]] kernels::Vec2 acceleration_at(int s, double t) const {
+    const auto& a = accel_[s];
+    return {(1.0 - t) * a[0] + t * a[2], (1.0 - t) * a[1] + t * a[3]};
+  }
+  [[nodiscard]] bool accelerates() const { return accelerates_; }
   // True when a segment lies in the 3 x 3 cells around `cell`: only those particles pay.
   [[nodiscard]] bool near_wall(int cell) const { return near_[cell] != 0; }
   // The most segment entries in the 3 x 3 cells around any cell (an upper bound on what
@@ -51,7 +59,9 @@ class WallSegments {
   std::vector<kernels::GhostSegment> segs_;
   std::vector<Slip> slip_;
   std::vector<int> body_;
-  std::vector<std::uint8_t> moves_;  // per segment: its body moves
+  std::vector<std::uint8_t> moves_;           // per segment: its body moves
+  std::vector<std::array<double, 4>> accel_;  // per segment: ax, ay of node a, then of node b
+  bool accelerates_ = false;
   // Compressed rows: the segments of each cell in increasing index, the fixed and the moving
   // apart; segments_around merges them, so the candidates come in the order of one list.
   // The cells a segment's bounding box touches, clamped to the grid: it is listed in each.

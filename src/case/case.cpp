@@ -428,6 +428,16 @@ Case load_case(const CaseDocument& doc) {
               "\"consistent\" cannot be combined with fluid.tensile_control = "
               "true; use \"symmetric\" or turn the control off");
     }
+    c.boundary.wall_acceleration = b->boolean_or(
+        "wall_acceleration", true,
+        "ghost pressure with the wall's acceleration as well as gravity (false: the paper's (29))");
+    const auto steps = b->integer_or("wall_acceleration_steps", 16,
+                                     "steps a deformable wall's acceleration is averaged over");
+    if (steps < 1) {
+      b->fail("wall_acceleration_steps",
+              "must be at least 1 (1: the raw acceleration, unstable for the FSI2 bar)");
+    }
+    c.boundary.wall_acceleration_steps = static_cast<int>(steps);
     if (b->has("free_slip")) {
       for (const auto& body : b->strings("free_slip", "bodies with free-slip walls")) {
         bool known = false;

@@ -143,6 +143,13 @@ struct BoundarySpec {
   double takeda_beta_max = 3.0;
   std::vector<std::string> free_slip;  // bodies whose segments are free-slip; others no-slip
   bool consistent_pressure = false;    // boundary.ghost_pressure = "consistent" (not the paper's)
+  // Ghost pressure p_k = p_i + rho0 (g - a_wall).(x_k - x_i): the wall's acceleration a_wall
+  // as well as gravity (29), so the fluid next to an accelerating wall is pushed with it at once
+  // rather than after it has been compressed. false: the paper's (29), gravity alone.
+  bool wall_acceleration = true;
+  // Steps the deformable nodes' acceleration is averaged over (exponentially) before the ghosts
+  // take it; see fem::Structure::set_acceleration_average. Prescribed motions are exact.
+  int wall_acceleration_steps = 16;
 };
 
 // Hydrostatic tank (section 7.1): pressure along a vertical line against rho0 g (H - y),

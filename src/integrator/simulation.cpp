@@ -167,6 +167,8 @@ void Simulation::setup_walls() {
   ghost_settings_.area_ratio = case_.boundary.ghost_area_ratio;
   ghost_settings_.beta_max = case_.boundary.takeda_beta_max;
   ghost_settings_.consistent_pressure = case_.boundary.consistent_pressure;
+  ghost_settings_.wall_acceleration = case_.boundary.wall_acceleration;
+  structure_->set_acceleration_average(case_.boundary.wall_acceleration_steps);
   ghost_settings_.dx = case_.fluid.dx;
   const double R = kernels::CubicSpline::support_over_h * model_.h;
   const double a_cr =

@@ -90,6 +90,12 @@ TEST(CaseValidation, NegativeDensity) {
   EXPECT_NE(e.find("must be positive"), std::string::npos) << e;
 }
 
+TEST(CaseValidation, WallAccelerationAverageNeedsAStep) {
+  const auto e = error_of(std::string(base) + "\n[boundary]\nwall_acceleration_steps = 0\n");
+  EXPECT_NE(e.find("boundary.wall_acceleration_steps"), std::string::npos) << e;
+  EXPECT_NE(e.find("at least 1"), std::string::npos) << e;
+}
+
 TEST(CaseValidation, WrongTypeSaysWhatIsExpected) {
   const auto e = error_of(ghostfsi::testing::replace_once(base, "c0 = 10.0", "c0 = \"10 m/s\""));
   EXPECT_NE(e.find("fluid.c0"), std::string::npos) << e;

@@ -1,8 +1,11 @@
 // Ghost particle walls against analytic channel flow (Morris, Fox & Zhu 1997).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -151,6 +154,105 @@ velocity = [0.0, 1.0]
 )";
   }
   return text;
+}
+
+// A closed tank of water at rest, walls of rigid elements; `motion` (an inline table or "") and
+// the walls' offset (ox, oy) are the tank's, (gx, gy) the fluid's body force.
+std::string tank_case(const std::string& motion, double ox, double oy, double gx, double gy) {
+  std::string text = fmt::format(R"(
+[case]
+name = "accelerated_tank"
+[domain]
+x_min = -0.2
+x_max = 1.2
+y_min = -0.2
+y_max = 1.2
+[fluid]
+rho0 = 1000.0
+nu = 1.0e-3
+c0 = 20.0
+dx = 0.05
+body_force = [{}, {}]
+[time]
+t_end = 0.01
+[[fluid.region]]
+shape = "rectangle"
+x_min = 0.0
+x_max = 1.0
+y_min = 0.0
+y_max = 0.6
+)",
+                                 gx, gy);
+  const char* walls[3][2] = {{"[0.0, 0.0]", "[1.0, 0.0]"},   // floor, fluid on the left of p0 -> p1
+                             {"[0.0, 1.0]", "[0.0, 0.0]"},   // left side
+                             {"[1.0, 0.0]", "[1.0, 1.0]"}};  // right side
+  for (const auto& w : walls) {
+    auto shifted = [&](const char* p) {
+      double x = 0.0, y = 0.0;
+      std::sscanf(p, "[%lf, %lf]", &x, &y);
+      return fmt::format("[{}, {}]", x + ox, y + oy);
+    };
+    text += fmt::format(R"(
+[[structure.body]]
+kind = "rigid"
+mesh = "channel_wall"
+name = "wall_{}"
+p0 = {}
+p1 = {}
+thickness = 0.1
+n_along = 20
+n_across = 1
+wetted = true
+wetted_group = "wetted"
+{}
+)",
+                        &w - walls, shifted(w[0]), shifted(w[1]), motion);
+  }
+  return text;
+}
+
+// The ghost pressure with the wall's acceleration, p_k = p_i + rho0 (g - a_wall).(x_k - x_i)
+// (issue 4): in the frame of a tank that accelerates at a0, the water feels gravity g - a0, so at
+// t = 0 (the tank at rest, accelerating) every particle's acceleration relative to the tank is
+// that of the same water in a fixed tank under g - a0: measured 5e-16 of a0. With the paper's
+// (29), gravity alone, the particles next to the walls do not follow them: 0.69 of a0 off in the
+// first row.
+TEST(Walls, AcceleratedTankIsGravityInItsOwnFrame) {
+  const double ax_amp = 0.01, ay_amp = 0.02, f = 2.0;  // m, m, Hz
+  const double w2 = std::pow(2.0 * M_PI * f, 2);
+  const double a0x = ax_amp * w2, a0y = ay_amp * w2;  // m/s^2 at t = 0: 1.6 and 3.2
+  auto accelerations = [](const std::string& text, bool wall_acceleration) {
+    auto c = ghostfsi::load_case(ghostfsi::CaseDocument::from_text(text, "tank.toml"));
+    c.boundary.wall_acceleration = wall_acceleration;
+    ghostfsi::Simulation sim(c);
+    sim.initialise();
+    return std::make_pair(sim.fluid().ax, sim.fluid().ay);
+  };
+  // The tank starts displaced by -A (d = A sin(2 pi f t - pi/2)), its walls drawn at +A so that
+  // at t = 0 they lie at x = 0, 1 and y = 0. The fixed tank is the same at a frequency of 1e-9
+  // Hz (an acceleration of 1e-19 m/s^2), so that its walls are placed by the same arithmetic:
+  // walls apart by a rounding move the ghosts' subdivision, which is not what this compares.
+  auto motion = [&](double freq) {
+    return fmt::format(
+        "motion = {{ kind = \"sinusoidal\", amplitude = [{}, {}], frequency = {}, phase = {} }}",
+        ax_amp, ay_amp, freq, -0.5 * M_PI);
+  };
+  const auto fixed =
+      accelerations(tank_case(motion(1e-9), ax_amp, ay_amp, -a0x, -9.81 - a0y), true);
+  for (const bool with : {true, false}) {
+    const auto shaken = accelerations(tank_case(motion(f), ax_amp, ay_amp, 0.0, -9.81), with);
+    ASSERT_EQ(shaken.first.size(), fixed.first.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < fixed.first.size(); ++i) {
+      worst = std::max(worst, std::hypot(shaken.first[i] - a0x - fixed.first[i],
+                                         shaken.second[i] - a0y - fixed.second[i]));
+    }
+    if (with) {
+      EXPECT_LT(worst, 1e-9 * std::hypot(a0x, a0y));
+    } else {
+      EXPECT_GT(worst, 0.1 * std::hypot(a0x, a0y));
+    }
+  }
 }
 
 TEST(Walls, NoFluidPairAcrossAThinPlate) {
