@@ -1,18 +1,20 @@
 // FSI2 at dx = 0.01 in its periodic flutter. Running from t = 0 to the developed oscillation
-// took 2 293 s on one thread, so the test restarts from the state at t = 15 s of a full run
+// took about 2 300 s on one thread, so the test restarts from the state at t = 15 s of a full run
 // (tests/data/fsi2_dx001_t15/checkpoint.h5, written by `ghostfsi run
 // cases/turek_hron_fsi2.toml --set fluid.dx=0.01`; the regeneration command is in
 // tests/data/README.md) and runs 1.2 s more, over two periods of the bar. Its tip amplitude and
 // frequency are measured over the new samples only.
 //
-// The bounds are half of what halving dx does. The full runs (README, "Turek–Hron") gave an
-// amplitude of 76.2 mm at 1.843 Hz at dx = 0.01 and 83.3 mm at 1.895 Hz at dx = 0.005:
-// +9.3 % and +2.9 %. So a change that moves the coarse flutter by more than 4.6 % in amplitude
-// or 1.45 % in frequency fails. The centres are the dx = 0.01 run's own: its amplitude over the
-// last two periods (it still grows by about 1 mm/s, 74.4 mm over t = 12-13.2 s), and the mean
-// frequency of its 1.2 s windows starting from t = 11.5 to 13.8 s, 1.849 Hz with a standard
-// deviation of 0.0077 Hz: the flutter's own cycle-to-cycle scatter, 3 sigma = 1.25 %, lies
-// inside the bound.
+// The bounds are half of what halving dx did in the full runs of 18 Dec (README, "Turek–Hron";
+// before the ghost pressure took the wall's acceleration): the amplitude rose by 9.3 % and the
+// frequency by 2.9 % from dx = 0.01 to 0.005. So a change that moves the coarse flutter by more
+// than 4.6 % in amplitude or 1.45 % in frequency fails. The centres are those of the run that
+// wrote the fixture (20 Dec, with the wall's acceleration): its summary.json amplitude over the
+// last two periods, 78.1 mm (it still grows by about 1 mm/s), and the mean frequency of its
+// 1.2 s windows starting every 0.1 s from t = 11.5 to 13.8 s, measured as below, 1.820 Hz with
+// a standard deviation of 0.0097 Hz. That is the flutter's own cycle-to-cycle scatter: its
+// 3 sigma, 1.6 %, is a little wider than the bound, so the bound is as tight as the flutter lets
+// a 1.2 s window be. This window itself measured 75.5 mm and 1.839 Hz.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -102,8 +104,8 @@ TEST(TurekHronFsi2, CoarseFlutterKeepsItsAmplitudeAndFrequency) {
   for (std::size_t k = 0; k + 2 < cross.size(); ++k) period += cross[k + 2] - cross[k];
   const double f = static_cast<double>(cross.size() - 2) / period;
   const double amplitude = 0.5 * (hi - lo);
-  EXPECT_NEAR(amplitude, 76.2e-3, 0.046 * 76.2e-3);
-  EXPECT_NEAR(f, 1.849, 0.0145 * 1.849);
+  EXPECT_NEAR(amplitude, 78.1e-3, 0.046 * 78.1e-3);
+  EXPECT_NEAR(f, 1.820, 0.0145 * 1.820);
 }
 
 }  // namespace
