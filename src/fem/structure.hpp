@@ -49,7 +49,8 @@ class Structure {
   // free node's as predicted by begin_step, averaged exponentially over the last n steps
   // (set_acceleration_average; zero before the first step). They are what the ghost pressure
   // takes, and the average is there for it: with the raw prediction (n = 1) the FSI2 bar's
-  // surface nodes and the fluid beside them grew together, e-fold in about 0.05 s at dx = 0.01.
+  // surface nodes and the fluid beside them grew together: at dx = 0.01 the lift's step-to-step
+  // noise went from 48 to 1 490 N/m within 0.4 s, then an element inverted.
   void set_acceleration_average(int n_steps);
   const std::vector<double>& ax() const { return ax_; }
   const std::vector<double>& ay() const { return ay_; }
