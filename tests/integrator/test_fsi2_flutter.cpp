@@ -5,16 +5,17 @@
 // tests/data/README.md) and runs 1.2 s more, over two periods of the bar. Its tip amplitude and
 // frequency are measured over the new samples only.
 //
-// The bounds are half of what halving dx did in the full runs of 18 Dec (README, "Turek–Hron";
-// before the ghost pressure took the wall's acceleration): the amplitude rose by 9.3 % and the
-// frequency by 2.9 % from dx = 0.01 to 0.005. So a change that moves the coarse flutter by more
-// than 4.6 % in amplitude or 1.45 % in frequency fails. The centres are those of the run that
-// wrote the fixture (20 Dec, with the wall's acceleration): its summary.json amplitude over the
-// last two periods, 78.1 mm (it still grows by about 1 mm/s), and the mean frequency of its
-// 1.2 s windows starting every 0.1 s from t = 11.5 to 13.8 s, measured as below, 1.820 Hz with
-// a standard deviation of 0.0097 Hz. That is the flutter's own cycle-to-cycle scatter: its
-// 3 sigma, 1.6 %, is a little wider than the bound, so the bound is as tight as the flutter lets
-// a 1.2 s window be. This window itself measured 75.5 mm and 1.839 Hz.
+// The bounds are half of what halving dx did in the full runs with the wall's acceleration
+// (summary.json, last two periods; README, "Turek–Hron"): from dx = 0.01 (20 Dec) to 0.005
+// (20 Dec, to t = 15 s) the amplitude rose from 78.1 to 84.7 mm (+8.5 %) and the frequency from
+// 1.827 to 1.886 Hz (+3.2 %). So a change that moves the coarse flutter by more than 4.2 % in
+// amplitude or 1.6 % in frequency fails. The centres are those of the run that wrote the
+// fixture: its summary.json amplitude, 78.1 mm (it still grows by about 1 mm/s), and the mean
+// frequency of its 1.2 s windows starting every 0.1 s from t = 11.5 to 13.8 s, measured as
+// below, 1.820 Hz with a standard deviation of 0.0097 Hz. That is the flutter's own
+// cycle-to-cycle scatter: its 3 sigma, 1.6 %, is the frequency bound too, so the bound is as
+// tight as the flutter lets a 1.2 s window be. This window itself measured 75.5 mm and
+// 1.839 Hz.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -104,8 +105,8 @@ TEST(TurekHronFsi2, CoarseFlutterKeepsItsAmplitudeAndFrequency) {
   for (std::size_t k = 0; k + 2 < cross.size(); ++k) period += cross[k + 2] - cross[k];
   const double f = static_cast<double>(cross.size() - 2) / period;
   const double amplitude = 0.5 * (hi - lo);
-  EXPECT_NEAR(amplitude, 78.1e-3, 0.046 * 78.1e-3);
-  EXPECT_NEAR(f, 1.820, 0.0145 * 1.820);
+  EXPECT_NEAR(amplitude, 78.1e-3, 0.042 * 78.1e-3);
+  EXPECT_NEAR(f, 1.820, 0.016 * 1.820);
 }
 
 }  // namespace
