@@ -96,27 +96,45 @@ struct SegmentAccelerations {
   }
 };
 
+// Weights on k's pressure term, P_i + P_k = 2 P_i + (P_k - P_i): `uniform` on 2 P_i (1: the
+// paper's term, and the same bits; 0: the consistent variant, which puts that part back from
+// the fluid's own sum in ghost_pass.cpp); with `split`, the difference part's gradient is
+// weighted along the segment's normal n and along the segment (lattice_calibration.hpp).
+// No member initialisers, so that the ghost pass's per-candidate array costs nothing to declare.
+struct PressureWeights {
+  double uniform;
+  bool split;
+  double normal, tangential;
+  kernels::Vec2 n;
+};
+inline constexpr PressureWeights kPaperPressure{1.0, false, 1.0, 1.0, {0.0, 0.0}};
+
 // Acceleration of i due to k, (7) with (8)-(9), and k's terms in (6), (12) and (14).
 template <class Kernel, bool Viscous, bool ArtVisc, bool Shift>
 GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
     const Kernel& kernel, const sph::FluidModel& model, const NearWallParticle& pi,
-    const BoundaryParticle& k, BoundarySums& sums, bool pressure_difference = false) {
+    const BoundaryParticle& k, BoundarySums& sums, const PressureWeights& pw = kPaperPressure) {
   const double r = std::sqrt(k.r2);
   const double inv_r = 1.0 / r;
   const double F = kernel.f(r, inv_r);
   const double gx = k.dx * F, gy = k.dy * F;
   const double dvx = pi.v.x - k.v.x, dvy = pi.v.y - k.v.y;
   sums.div += k.vol * (dvx * gx + dvy * gy);  // (6): m_k / rho_k
-  // (7); the consistent variant keeps only the part that a uniform pressure does not give,
-  // its constant part being put back from the fluid's own sum (see ghost_pass.cpp).
   const double Pk = k.p / (k.rho * k.rho);
-  double fac =
-      pressure_difference ? Pk - pi.p_over_rho2 : kernels::pressure_factor(pi.p_over_rho2, Pk);
+  double fac = kernels::pressure_factor(pi.p_over_rho2, Pk) +
+               (pw.uniform - 1.0) * 2.0 * pi.p_over_rho2;  // (7), weighted
   if constexpr (ArtVisc) {
     fac += kernels::artificial_viscosity(model.alpha, model.h, model.c, 0.5 * (pi.rho + k.rho),
                                          dvx * k.dx + dvy * k.dy, k.r2);  // (8)
   }
   double ax = -k.m * fac * gx, ay = -k.m * fac * gy;
+  if (pw.split) {
+    // The weighted gradient minus the one already used: (t - 1) g + (n - t) (g.n) n.
+    const double dfac = -k.m * (Pk - pi.p_over_rho2);
+    const double gn = (pw.normal - pw.tangential) * (gx * pw.n.x + gy * pw.n.y);
+    ax += dfac * ((pw.tangential - 1.0) * gx + gn * pw.n.x);
+    ay += dfac * ((pw.tangential - 1.0) * gy + gn * pw.n.y);
+  }
   sums.mgx += k.m * gx;
   sums.mgy += k.m * gy;
   kernels::Vec2 visc{0.0, 0.0};

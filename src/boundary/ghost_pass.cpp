@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "boundary/boundary_particle.hpp"
@@ -27,6 +28,40 @@ void GhostWorkspace::prepare(int threads, std::size_t segments, int ghost_capaci
 }
 
 namespace {
+
+// The two segments meet where they are a concave right-angled corner, seen from the fluid:
+// normals perpendicular, a common end (to `tol`: two bodies' nodes placed from different ends
+// differ at round-off), and each lying on the other's fluid side.
+bool right_angled_corner(const kernels::GhostSegment& s1, const kernels::GhostSegment& s2,
+                         kernels::Vec2 n1, kernels::Vec2 n2, double tol) {
+  if (std::abs(kernels::dot(n1, n2)) > 1e-9) return false;
+  const kernels::Vec2 ends1[2] = {s1.a, s1.b}, ends2[2] = {s2.a, s2.b};
+  for (const kernels::Vec2 p : ends1) {
+    for (const kernels::Vec2 q : ends2) {
+      if (kernels::norm(p - q) > tol) continue;
+      const kernels::Vec2 m1 = 0.5 * (s1.a + s1.b), m2 = 0.5 * (s2.a + s2.b);
+      return kernels::dot(m2 - p, n1) > 0.0 && kernels::dot(m1 - p, n2) > 0.0;
+    }
+  }
+  return false;
+}
+
+// The corner's part of the lattice residual that the two walls' shares leave over, 2 P_i rho_i
+// times it along each wall's normal, to that wall's segment (lattice_calibration.hpp).
+void add_corner_residuals(const LatticeCalibration& cal, const kernels::CandidateList& cands,
+                          const double* d1, const detail::PressureWeights* w, double two_p_over_rho,
+                          detail::SegmentAccelerations& acc) {
+  for (int s1 = 0; s1 < cands.size(); ++s1) {
+    for (int s2 = s1 + 1; s2 < cands.size(); ++s2) {
+      if (!right_angled_corner(cands[s1], cands[s2], w[s1].n, w[s2].n, 1e-6 * cal.dx)) continue;
+      const LatticeCalibration::Corner c = cal.corner_at(d1[s1], d1[s2]);
+      acc.ax[s1] += two_p_over_rho * c.a * w[s1].n.x;
+      acc.ay[s1] += two_p_over_rho * c.a * w[s1].n.y;
+      acc.ax[s2] += two_p_over_rho * c.b * w[s2].n.x;
+      acc.ay[s2] += two_p_over_rho * c.b * w[s2].n.y;
+    }
+  }
+}
 
 template <class Kernel, bool Viscous, bool ArtVisc, bool Shift>
 void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
@@ -80,13 +115,26 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                                           gin.p[i], in.p_over_rho2[i],    in.inv_rho[i]};
         detail::BoundarySums sums;
         double seg_w[kernels::kMaxCandidates];
-        // Per candidate, not per ghost: d1 of (25) (a square root each) and the slip condition.
+        // Per candidate, not per ghost: d1 of (25) (a square root each), the slip condition
+        // and the pressure term's weights (none: the paper's term).
         double d1_of[kernels::kMaxCandidates];
         bool no_slip[kernels::kMaxCandidates];
+        detail::PressureWeights weights[kernels::kMaxCandidates];
+        double residual[kernels::kMaxCandidates];  // calibrated: r(d1) of the uniform part
+        double seg_mg[kernels::kMaxCandidates];    // calibrated: sum m_k grad W . n of its ghosts
         for (int s = 0; s < cands.size(); ++s) {
           seg_w[s] = 0.0;
           no_slip[s] = walls.slip(cands[s].id) == Slip::no_slip;
-          if (no_slip[s]) d1_of[s] = kernels::signed_distance_to_line(cands[s], xi);
+          if (no_slip[s] || set.calibrated_pressure)
+            d1_of[s] = kernels::signed_distance_to_line(cands[s], xi);
+          weights[s] = detail::kPaperPressure;
+          if (set.consistent_pressure) weights[s].uniform = 0.0;
+          if (set.calibrated_pressure) {
+            const LatticeCalibration::Row r = set.calibration.at(d1_of[s]);
+            weights[s] = {1.0, true, r.normal, r.tangential, kernels::fluid_normal(cands[s])};
+            residual[s] = r.residual;
+            seg_mg[s] = 0.0;
+          }
         }
         for (int k = 0; k < sink.size; ++k) {
           const kernels::Ghost& g = sink.data[k];
@@ -114,11 +162,29 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           const detail::BoundaryParticle bk{dx,     dy,   r2,    gs.rho * g.vol /* (24) */,
                                             gs.rho, gs.p, g.vol, vk};
           const double sw_before = sums.sw;
+          const double mgx_before = sums.mgx, mgy_before = sums.mgy;
           // (26): the segment's force is the sum over its ghosts
           acc.add<Viscous>(g.segment,
                            detail::add_boundary_particle<Kernel, Viscous, ArtVisc, Shift>(
-                               kernel, model, pi, bk, sums, set.consistent_pressure));
+                               kernel, model, pi, bk, sums, weights[g.segment]));
           seg_w[g.segment] += sums.sw - sw_before;
+          if (set.calibrated_pressure) {
+            const kernels::Vec2& n = weights[g.segment].n;
+            seg_mg[g.segment] += (sums.mgx - mgx_before) * n.x + (sums.mgy - mgy_before) * n.y;
+          }
+        }
+        if (set.calibrated_pressure) {
+          // The lattice's residual of the uniform part, 2 P_i rho_i r(d1) n, each segment
+          // taking its ghosts' share of a straight wall's sum (at most all of it).
+          for (int s = 0; s < cands.size(); ++s) {
+            const double whole = pi.rho * set.calibration.straight_wall_sum(d1_of[s]);
+            const double share = whole < 0.0 ? std::min(1.0, seg_mg[s] / whole) : 0.0;
+            const double a = 2.0 * pi.p_over_rho2 * pi.rho * residual[s] * share;
+            acc.ax[s] += a * weights[s].n.x;
+            acc.ay[s] += a * weights[s].n.y;
+          }
+          add_corner_residuals(set.calibration, cands, d1_of, weights,
+                               2.0 * pi.p_over_rho2 * pi.rho, acc);
         }
         if (set.consistent_pressure && sums.sw > 0.0) {
           // The constant part of the pressure term, -2 P_i sum_{fluid} m_j grad W, is what the

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary/lattice_calibration.hpp"
 #include "boundary/wall_segments.hpp"
 #include "case/case.hpp"
 #include "ghostfsi/kernels/ghost_particles.hpp"
@@ -25,6 +26,11 @@ struct GhostSettings {
   // differences and the constant part is taken from the fluid's own sum, so that a uniform
   // pressure exerts no force on a near-wall particle (boundary.ghost_pressure = "consistent").
   bool consistent_pressure = false;
+  // boundary.ghost_pressure = "calibrated": the lattice's residual added to the ghosts'
+  // uniform-pressure part 2 P_i of (7), and their gradient weighted, by the particle's distance
+  // from each segment's line (lattice_calibration.hpp).
+  bool calibrated_pressure = false;
+  LatticeCalibration calibration;
   // The ghosts' hydrostatic offset (29) uses g - a_wall, a_wall interpolated along the segment
   // like its velocity (boundary.wall_acceleration).
   bool wall_acceleration = true;

@@ -418,15 +418,22 @@ Case load_case(const CaseDocument& doc) {
     c.boundary.takeda_beta_max =
         b->number_or("takeda_beta_max", 3.0, "bound of 1 + d2/d1 in the no-slip velocity (25)");
     if (c.boundary.takeda_beta_max < 1.0) b->fail("takeda_beta_max", "must be at least 1");
-    c.boundary.consistent_pressure =
-        b->choice("ghost_pressure", "symmetric", {"symmetric", "consistent"},
-                  "pressure term of the ghosts: the paper's symmetric (26), or consistent") ==
-        "consistent";
-    if (c.boundary.consistent_pressure && c.fluid.tensile_control) {
+    const std::string gp = b->choice(
+        "ghost_pressure", "symmetric", {"symmetric", "consistent", "calibrated"},
+        "pressure term of the ghosts: the paper's symmetric (26), consistent, or calibrated");
+    c.boundary.consistent_pressure = gp == "consistent";
+    c.boundary.calibrated_pressure = gp == "calibrated";
+    if (gp != "symmetric" && c.fluid.tensile_control) {
       // Both rewrite the boundary particles' pressure term; together they would count it twice.
       b->fail("ghost_pressure",
-              "\"consistent\" cannot be combined with fluid.tensile_control = "
-              "true; use \"symmetric\" or turn the control off");
+              fmt::format("\"{}\" cannot be combined with fluid.tensile_control = "
+                          "true; use \"symmetric\" or turn the control off",
+                          gp));
+    }
+    if (gp != "symmetric" && c.boundary.method == BoundaryMethod::mirror) {
+      b->fail("ghost_pressure", fmt::format("\"{}\" is a form of the ghosts' term and has no "
+                                            "effect with method = \"mirror\"; leave it out",
+                                            gp));
     }
     c.boundary.wall_acceleration = b->boolean_or(
         "wall_acceleration", true,

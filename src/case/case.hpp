@@ -143,6 +143,10 @@ struct BoundarySpec {
   double takeda_beta_max = 3.0;
   std::vector<std::string> free_slip;  // bodies whose segments are free-slip; others no-slip
   bool consistent_pressure = false;    // boundary.ghost_pressure = "consistent" (not the paper's)
+  // boundary.ghost_pressure = "calibrated": the paper's symmetric term plus the lattice's
+  // residual, so that a lattice beside a straight wall or in a right-angled corner is in
+  // equilibrium (src/boundary/lattice_calibration.hpp; not the paper's).
+  bool calibrated_pressure = false;
   // Ghost pressure p_k = p_i + rho0 (g - a_wall).(x_k - x_i): the wall's acceleration a_wall
   // as well as gravity (29), so the fluid next to an accelerating wall is pushed with it at once
   // rather than after it has been compressed. false: the paper's (29), gravity alone.

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "analysis/channel_flows.hpp"
+#include "boundary/lattice_calibration.hpp"
 #include "boundary/line_of_sight.hpp"
 #include "boundary/moments.hpp"
 #include "boundary/penetration.hpp"
@@ -111,6 +112,8 @@ void Simulation::check_supported_across_ranks() const {
     refuse("boundary.method = \"mirror\"", "only the ghost method was checked across ranks");
   if (case_.boundary.consistent_pressure)
     refuse("boundary.ghost_pressure = \"consistent\"", "not checked across ranks");
+  if (case_.boundary.calibrated_pressure)
+    refuse("boundary.ghost_pressure = \"calibrated\"", "not checked across ranks");
 }
 
 // An opening's buffer, its plane and the particles it spawns stay on one rank, so the new
@@ -167,6 +170,16 @@ void Simulation::setup_walls() {
   ghost_settings_.area_ratio = case_.boundary.ghost_area_ratio;
   ghost_settings_.beta_max = case_.boundary.takeda_beta_max;
   ghost_settings_.consistent_pressure = case_.boundary.consistent_pressure;
+  ghost_settings_.calibrated_pressure = case_.boundary.calibrated_pressure;
+  if (case_.boundary.calibrated_pressure) {
+    try {
+      ghost_settings_.calibration = boundary::calibrate_lattice_pressure(
+          case_.fluid.kernel, model_.h, case_.fluid.dx,
+          kernels::critical_area(case_.fluid.dx * case_.fluid.dx, case_.boundary.ghost_area_ratio));
+    } catch (const CaseError& e) {
+      throw CaseError(fmt::format("{}: {}", case_.file, e.what()));
+    }
+  }
   ghost_settings_.wall_acceleration = case_.boundary.wall_acceleration;
   structure_->set_acceleration_average(case_.boundary.wall_acceleration_steps);
   ghost_settings_.dx = case_.fluid.dx;
@@ -913,6 +926,16 @@ void Simulation::add_analysis(io::Summary& s) const {
     s.set("momentum_residual_max", momentum_residual_max_);
     // Fluid particles found behind a wetted surface, summed over the probe samples.
     s.set("penetrations", static_cast<std::int64_t>(penetrations_));
+    // The calibration at dx/2 and 3 dx/2 from a wall (the residual times dx: dimensionless).
+    if (ghost_settings_.calibrated_pressure) {
+      const auto& cal = ghost_settings_.calibration;
+      for (int k = 0; k < std::min(cal.rows, 2); ++k) {
+        const auto& w = cal.row[static_cast<std::size_t>(k)];
+        s.set(fmt::format("ghost_pressure_residual_row{}", k + 1), w.residual * cal.dx);
+        s.set(fmt::format("ghost_pressure_weight_normal_row{}", k + 1), w.normal);
+        s.set(fmt::format("ghost_pressure_weight_tangential_row{}", k + 1), w.tangential);
+      }
+    }
   }
   if (open_.active()) {
     // Mass flux through each plane per unit depth, averaged from analysis.flux_t_from; the

@@ -96,6 +96,14 @@ TEST(CaseValidation, WallAccelerationAverageNeedsAStep) {
   EXPECT_NE(e.find("at least 1"), std::string::npos) << e;
 }
 
+// A form of the ghosts' pressure term with mirror walls would be ignored: it is refused.
+TEST(CaseValidation, CalibratedGhostPressureNeedsGhosts) {
+  const auto e = error_of(std::string(base) +
+                          "\n[boundary]\nmethod = \"mirror\"\nghost_pressure = \"calibrated\"\n");
+  EXPECT_NE(e.find("boundary.ghost_pressure"), std::string::npos) << e;
+  EXPECT_NE(e.find("method = \"mirror\""), std::string::npos) << e;
+}
+
 TEST(CaseValidation, WrongTypeSaysWhatIsExpected) {
   const auto e = error_of(ghostfsi::testing::replace_once(base, "c0 = 10.0", "c0 = \"10 m/s\""));
   EXPECT_NE(e.find("fluid.c0"), std::string::npos) << e;

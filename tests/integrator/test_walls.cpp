@@ -73,11 +73,64 @@ TEST(Walls, ConsistentGhostPressureExertsNoForceUnderUniformPressure) {
   EXPECT_GT(accel("symmetric"), 1.0);  // m/s^2: 2 p / rho x 0.026 / h = 4 m/s^2 at the first row
 }
 
+// boundary.ghost_pressure = "calibrated" (src/boundary/lattice_calibration.hpp), still water at
+// t = 0 away from the corners and the free surface, m/s^2 beyond gravity: the lattice beside a
+// straight wall is in equilibrium under a uniform pressure and sees the interior's gradient of
+// the hydrostatic one, which the paper's term leaves at 6 m/s^2 across the first rows and
+// 0.25 m/s^2 along the side walls.
+TEST(Walls, CalibratedGhostPressureHoldsTheLatticeInEquilibrium) {
+  struct Worst {
+    double across = 0.0, along = 0.0;  // normal and tangential to the nearest wall
+    double corner = 0.0;               // |a| within 0.3 m of two walls
+  };
+  auto worst = [](const std::string& form, const std::vector<std::string>& more) {
+    std::vector<std::string> set = {"boundary.ghost_pressure=\"" + form + "\""};
+    set.insert(set.end(), more.begin(), more.end());
+    auto c =
+        ghostfsi::load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/still_water.toml", set);
+    ghostfsi::Simulation sim(c);
+    sim.initialise();
+    Worst w;
+    for (std::size_t i = 0; i < sim.fluid().size(); ++i) {
+      const double x = sim.fluid().x[i], y = sim.fluid().y[i];
+      const bool bottom = y < 0.3, side = x < 0.3 || x > 3.7;
+      if (y > 1.5 || (!bottom && !side)) continue;                  // free surface, interior
+      const double ax = sim.fluid().ax[i], ay = sim.fluid().ay[i];  // gravity included
+      if (bottom && side) {
+        w.corner = std::max(w.corner, std::hypot(ax, ay));
+        continue;
+      }
+      w.across = std::max(w.across, std::abs(bottom ? ay : ax));
+      w.along = std::max(w.along, std::abs(bottom ? ax : ay));
+    }
+    std::printf("[walls] %s: worst %.3g across, %.3g along the wall, %.3g in a corner (m/s^2)\n",
+                form.c_str(), w.across, w.along, w.corner);
+    return w;
+  };
+  const std::vector<std::string> uniform = {"fluid.body_force=[0.0, 0.0]", "fluid.p0=1.0e4"};
+  const Worst cu = worst("calibrated", uniform), su = worst("symmetric", uniform);
+  const Worst ch = worst("calibrated", {}), sh = worst("symmetric", {});
+  // Measured: 0.23 against 3.8 (uniform), 0.27 against 7.0 across and 0.10 against 0.33 along
+  // (hydrostatic); in the corners 0.56 against 6.4 and 1.09 against 12.3. What is left comes
+  // from the wall's 0.1 m elements, whose ends the ghosts' subdivision follows while the
+  // calibration's walls are uncut; 10 % (across) and half (along) leave room for that and
+  // would catch a calibration of the wrong sign or row, or a corner left out (without its
+  // table the corners kept 1.78 and 3.35 m/s^2, 28 % of the paper's term's).
+  EXPECT_LT(cu.across, 0.1 * su.across);
+  EXPECT_LT(ch.across, 0.1 * sh.across);
+  EXPECT_LT(ch.along, 0.5 * sh.along);
+  EXPECT_LT(cu.corner, 0.15 * su.corner);
+  EXPECT_LT(ch.corner, 0.15 * sh.corner);
+}
+
 // Equal and opposite (27): the fluid's momentum change from the walls plus the forces on the
-// segments is zero to round-off, in every step.
-TEST(Walls, FluidMomentumChangePlusSegmentForcesIsZero) {
-  auto c = ghostfsi::load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/still_water.toml",
-                                    {"time.t_end=0.05"});
+// segments is zero to round-off, in every step; with the calibrated ghost pressure too, whose
+// corrections go to the segments like the ghosts' own terms.
+class WallsMomentum : public ::testing::TestWithParam<const char*> {};
+TEST_P(WallsMomentum, FluidMomentumChangePlusSegmentForcesIsZero) {
+  auto c = ghostfsi::load_case_file(
+      std::string(GHOSTFSI_SOURCE_DIR) + "/cases/still_water.toml",
+      {"time.t_end=0.05", std::string("boundary.ghost_pressure=\"") + GetParam() + "\""});
   ghostfsi::Simulation sim(c);
   sim.initialise();
   const double gx = c.fluid.body_force[0], gy = c.fluid.body_force[1];
@@ -98,6 +151,7 @@ TEST(Walls, FluidMomentumChangePlusSegmentForcesIsZero) {
     sim.step();
   }
 }
+INSTANTIATE_TEST_SUITE_P(Walls, WallsMomentum, ::testing::Values("symmetric", "calibrated"));
 
 }  // namespace
 
