@@ -95,7 +95,11 @@ class Communicator {
 class MpiSession {
  public:
   MpiSession(int& argc, char**& argv);
-  ~MpiSession();
+#ifdef GHOSTFSI_HAVE_MPI
+  ~MpiSession();  // MPI_Finalize
+#else
+  ~MpiSession() = default;
+#endif
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 };
@@ -109,7 +113,6 @@ inline const Communicator& Communicator::single() {
   return world();
 }
 inline MpiSession::MpiSession(int&, char**&) {}
-inline MpiSession::~MpiSession() = default;
 #endif
 
 }  // namespace ghostfsi::parallel
