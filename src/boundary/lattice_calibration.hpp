@@ -1,9 +1,9 @@
 // The ghosts integrate a particle's truncated support exactly (to A_cr); the fluid beside them
 // is a lattice, whose sums over the rows a wall leaves differ from the integrals over that
 // region by a few per cent (README, "Walls"). For the cubic spline at h/dx = 1.25:
-// - sum V grad W along the normal: +0.020/h for the first row, -0.020/h for the second. Under
-//   the symmetric pressure term it is a net force 2 p/rho times it: the first row is pulled
-//   into the wall and the second pushed off it.
+// - sum V grad W along the normal: +0.020/dx (0.026/h) for the first row, -0.020/dx for the
+//   second. Under the symmetric pressure term it is a net force 2 p/rho times it: the first
+//   row is pulled into the wall and the second pushed off it.
 // - the gradient of a linear field, sum V (x_j - x_i) (x) grad W: 1.026 along a wall and 0.966
 //   across it for the first row, against 1.001 in the interior, so a column beside a side wall
 //   feels 2.5 % of g more than its neighbours and rises along it.
@@ -24,8 +24,8 @@ namespace ghostfsi::boundary {
 //   ghosts: a weight would scale the ghosts' stiffness G'(d) too, and the second row, with
 //   0.69 of it, went unstable (GHOST_NOTES.md, "Calibrating the ghosts against the lattice").
 // - In a concave right-angled corner (two segments with perpendicular normals and a common
-//   node) the quarter lattice's residual is not the two walls' shares of theirs: 0.026/h per
-//   component for the corner particle against 0.9 x 0.020/h. What is left over is added too,
+//   node) the quarter lattice's residual is not the two walls' shares of theirs: 0.026/dx per
+//   component for the corner particle against 0.9 x 0.020/dx. What is left over is added too,
 //   from a table over both distances.
 // - The difference part, the gradient of a linear field, is weighted along the normal and
 //   along the segment so that the rows see the interior's gradient.

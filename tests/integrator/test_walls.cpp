@@ -74,10 +74,10 @@ TEST(Walls, ConsistentGhostPressureExertsNoForceUnderUniformPressure) {
 }
 
 // boundary.ghost_pressure = "calibrated" (src/boundary/lattice_calibration.hpp), still water at
-// t = 0 away from the corners and the free surface, m/s^2 beyond gravity: the lattice beside a
-// straight wall is in equilibrium under a uniform pressure and sees the interior's gradient of
-// the hydrostatic one, which the paper's term leaves at 6 m/s^2 across the first rows and
-// 0.25 m/s^2 along the side walls.
+// t = 0 below the free surface's reach, accelerations with gravity included (m/s^2): the lattice
+// beside a straight wall and in a right-angled corner is in equilibrium under a uniform pressure
+// and sees the interior's gradient of the hydrostatic one. The paper's term leaves up to 7 m/s^2
+// across the first rows, 0.33 m/s^2 along the side walls and 12 m/s^2 in the corners.
 TEST(Walls, CalibratedGhostPressureHoldsTheLatticeInEquilibrium) {
   struct Worst {
     double across = 0.0, along = 0.0;  // normal and tangential to the nearest wall
