@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <omp.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "boundary/boundary_particle.hpp"
@@ -177,8 +176,7 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           // The lattice's residual of the uniform part, 2 P_i rho_i r(d1) n, each segment
           // taking its ghosts' share of a straight wall's sum (at most all of it).
           for (int s = 0; s < cands.size(); ++s) {
-            const double whole = pi.rho * set.calibration.straight_wall_sum(d1_of[s]);
-            const double share = whole < 0.0 ? std::min(1.0, seg_mg[s] / whole) : 0.0;
+            const double share = set.calibration.share(seg_mg[s] / pi.rho, d1_of[s]);
             const double a = 2.0 * pi.p_over_rho2 * pi.rho * residual[s] * share;
             acc.ax[s] += a * weights[s].n.x;
             acc.ay[s] += a * weights[s].n.y;

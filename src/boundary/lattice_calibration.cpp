@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -143,11 +142,8 @@ LatticeCalibration calibrate_lattice_pressure(KernelKind kind, double h, double 
       for (int kb = 0; kb < c.rows; ++kb) {
         const double da = (ka + 0.5) * dx, db = (kb + 0.5) * dx;
         const CornerSums cs = corner_sums(kernel, dx, da, db, a_cr);
-        const auto share = [&](double sum, double d) {
-          return std::min(1.0, sum / c.straight_wall_sum(d));
-        };
-        const double given_a = c.at(da).residual * share(cs.first, da);
-        const double given_b = c.at(db).residual * share(cs.second, db);
+        const double given_a = c.at(da).residual * c.share(cs.first, da);
+        const double given_b = c.at(db).residual * c.share(cs.second, db);
         c.corner[static_cast<std::size_t>(ka)][static_cast<std::size_t>(kb)] = {cs.ry - given_a,
                                                                                 cs.rx - given_b};
       }

@@ -10,6 +10,7 @@
 // The paper's term leaves all of it in place.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "case/case.hpp"
@@ -85,6 +86,12 @@ struct LatticeCalibration {
     }
     const double fade = na.fade * nb.fade;
     return {fade * c.a, fade * c.b};
+  }
+  // A segment's part of the straight wall's correction: its ghosts' sum V grad W . n over the
+  // straight wall's G(d), at most all of it.
+  [[nodiscard]] double share(double sum, double d) const {
+    const double whole = straight_wall_sum(d);
+    return whole < 0.0 ? std::min(1.0, sum / whole) : 0.0;
   }
   [[nodiscard]] double straight_wall_sum(double d) const {
     const double u = d / R * kSamples - 0.5;
