@@ -175,14 +175,14 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
         if (set.calibrated_pressure) {
           // The lattice's residual of the uniform part, 2 P_i rho_i r(d1) n, each segment
           // taking its ghosts' share of a straight wall's sum (at most all of it).
+          const double two_p_over_rho = 2.0 * pi.p_over_rho2 * pi.rho;
           for (int s = 0; s < cands.size(); ++s) {
             const double share = set.calibration.share(seg_mg[s] / pi.rho, d1_of[s]);
-            const double a = 2.0 * pi.p_over_rho2 * pi.rho * residual[s] * share;
+            const double a = two_p_over_rho * residual[s] * share;
             acc.ax[s] += a * weights[s].n.x;
             acc.ay[s] += a * weights[s].n.y;
           }
-          add_corner_residuals(set.calibration, cands, d1_of, weights,
-                               2.0 * pi.p_over_rho2 * pi.rho, acc);
+          add_corner_residuals(set.calibration, cands, d1_of, weights, two_p_over_rho, acc);
         }
         if (set.consistent_pressure && sums.sw > 0.0) {
           // The constant part of the pressure term, -2 P_i sum_{fluid} m_j grad W, is what the
