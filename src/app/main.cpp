@@ -90,9 +90,8 @@ int fail(int code, const char* what, const char* prefix) {
 #endif
   return code;
 }
-}  // namespace
 
-int main(int argc, char** argv) {
+int run_cli(int argc, char** argv) {
   ghostfsi::parallel::MpiSession mpi(argc, argv);
   CLI::App app{"GhostFSI: coupled FEM-SPH fluid-structure interaction (Long et al. 2017)"};
   app.require_subcommand(0, 1);
@@ -154,4 +153,18 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return fail(1, e.what(), "error: ");
   }
+}
+}  // namespace
+
+// What run_cli cannot report itself (MPI start-up, the command line's own set-up, an error
+// while reporting an error) still ends the process with a message and a status, not terminate().
+int main(int argc, char** argv) {
+  try {
+    return run_cli(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ghostfsi: error: %s\n", e.what());
+  } catch (...) {
+    std::fputs("ghostfsi: error: unknown exception\n", stderr);
+  }
+  return 1;
 }
