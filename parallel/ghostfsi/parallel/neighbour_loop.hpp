@@ -25,7 +25,10 @@ GHOSTFSI_FORCE_INLINE void for_each_neighbour(const CellRange* ranges, int n_ran
   std::uint32_t idx[kChunk + 1];
   double bdx[kChunk + 1], bdy[kChunk + 1], br2[kChunk + 1];
   int n = 0;
+  // The analyzer does not see that n only grows past an entry just written, so it takes
+  // idx[k] for uninitialised; zeroing the buffers would cost a memset per particle.
   auto flush = [&]() GHOSTFSI_INLINE_LAMBDA {
+    // NOLINTNEXTLINE(clang-analyzer-core.CallAndMessage)
     for (int k = 0; k < n; ++k) pair(idx[k], bdx[k], bdy[k], br2[k]);
     n = 0;
   };
