@@ -242,6 +242,10 @@ FluidRegionSpec parse_region(const Table& t, const std::string& label) {
   } else if (ic == "hydrostatic") {
     r.initial = InitialField::hydrostatic;
     r.free_surface_y = t.number("free_surface_y", "height of the free surface, m");
+    r.lattice_equilibrium =
+        t.boolean_or("lattice_equilibrium", false,
+                     "start at the square lattice's own hydrostatic equilibrium (pressure gradient "
+                     "rho0 g / M1'_xx) instead of rho0 g, so that the interior does not settle");
   }
   return r;
 }

@@ -83,6 +83,9 @@ struct FluidRegionSpec {
   double U = 0.0;                            // taylor_green amplitude, m/s
   double wavelength = 1.0;                   // taylor_green period of the field, m
   double free_surface_y = 0.0;               // hydrostatic, m
+  // hydrostatic: start at the square lattice's own equilibrium, dp/dy = -rho(p) g / M1'_xx
+  // (kernels::lattice_gradient_moment), instead of the paper's p = rho0 g (H - y).
+  bool lattice_equilibrium = false;
   // lattice = "shape": the particles sit on a lattice of the shape before its rotation and
   // translation (points base.x_min + (i + 1/2) dx, ...), carried along with the shape, so a
   // rotated channel is filled in rows parallel to its walls. Otherwise ("domain") on the

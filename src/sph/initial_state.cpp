@@ -7,6 +7,7 @@
 #include "boundary/open_boundary.hpp"
 #include "case/case_error.hpp"
 #include "ghostfsi/kernels/wcsph.hpp"
+#include "sph/physics_dispatch.hpp"
 
 namespace ghostfsi::sph {
 
@@ -31,6 +32,11 @@ FluidState make_initial_state(const Case& c) {
   const auto nx = static_cast<long>(std::floor((d.x_max - d.x_min) / dx + 1e-9));
   const auto ny = static_cast<long>(std::floor((d.y_max - d.y_min) / dx + 1e-9));
   const double c2 = f.c0 * f.c0;
+  // The lattice sums a linear pressure's gradient to M1'_xx of it (1.001 for the cubic spline at
+  // h/dx = 1.25, 0.9927 at 1.21). Started at rho0 g (H - y), the interior settles by the rest
+  // and by the density's own p / (rho c^2), and the column rings (README, "Walls").
+  const double m1 = with_kernel(
+      f.kernel, f.h(), [&](const auto& k) { return kernels::lattice_gradient_moment(k, dx); });
   std::vector<std::size_t> per_region(c.regions.size(), 0);
   FluidState s;
   auto push = [&](double x, double y, double u, double v, double p) {
@@ -60,9 +66,19 @@ FluidState make_initial_state(const Case& c) {
         push(x, y, tg.u(x, y, 0.0), tg.v(x, y, 0.0), f.p0 + tg.p(x, y, 0.0));
         break;
       }
-      case InitialField::hydrostatic:
-        push(x, y, 0.0, 0.0, f.p0 - f.rho0 * f.body_force[1] * (reg.free_surface_y - y));
+      case InitialField::hydrostatic: {
+        const double depth = reg.free_surface_y - y;
+        const double g = -f.body_force[1];
+        if (!reg.lattice_equilibrium) {  // the paper's p = rho0 g (H - y)
+          push(x, y, 0.0, 0.0, f.p0 + f.rho0 * g * depth);
+          break;
+        }
+        // dp/dy = -rho g / M1' with p = p0 + c^2 (rho - rho0): rho grows as exp(g depth /
+        // (c^2 M1')). The lattice then sums every particle's pressure gradient to its weight.
+        const double rho = f.rho0 * std::exp(g * depth / (c2 * m1));
+        push(x, y, 0.0, 0.0, kernels::pressure_from_density(rho, f.rho0, c2, f.p0));
         break;
+      }
     }
   };
   auto excluded = [&](const FluidRegionSpec& reg, double x, double y) {

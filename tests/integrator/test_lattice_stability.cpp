@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "../test_support.hpp"
+#include "ghostfsi/kernels/smoothing_kernel.hpp"
 #include "integrator/simulation.hpp"
 
 namespace {
@@ -91,6 +92,48 @@ TEST(LatticeStability, SquareLatticeUnderPressureOscillatesAtHOverDx121) {
   const double t = mode.sim().time();
   EXPECT_LT(largest, 1.02);  // A = A0 cos(omega t): it never grows
   EXPECT_NEAR(mode.amplitude(), std::cos(omega * t), 0.02) << "at " << t;
+}
+
+// The lattice's gradient moment against the independent sum of benchmarks/lattice_stability
+// (0.992662742176158 at h/dx = 1.21, 1.0010461860190494 at 1.25), to round-off.
+TEST(LatticeStability, GradientMomentOfTheSquareLattice) {
+  const double dx = 0.1;
+  EXPECT_NEAR(
+      ghostfsi::kernels::lattice_gradient_moment(ghostfsi::kernels::CubicSpline(1.21 * dx), dx),
+      0.992662742176158, 1e-12);
+  EXPECT_NEAR(
+      ghostfsi::kernels::lattice_gradient_moment(ghostfsi::kernels::CubicSpline(1.25 * dx), dx),
+      1.0010461860190494, 1e-12);
+}
+
+// Still water at h/dx = 1.21, where the lattice is stable but sums the hydrostatic gradient to
+// M1'_xx = 0.9927 of it. Started at rho0 g (H - y), the interior (y = 0.5-1.5 m) sinks at
+// (1 - M1') g = 0.0720 m/s^2 plus the density's own p / (rho c^2) g = 0.0150 m/s^2 at its mean
+// depth of 1 m (p is rho0 g depth, the weight is rho(y) g). Started at the lattice's
+// equilibrium it is at rest: what is left is of order (g h / c^2)^2.
+TEST(LatticeStability, HydrostaticStartAtTheLatticesEquilibriumHoldsTheInteriorAtRest) {
+  const auto interior_ay = [](bool equilibrium) {
+    Simulation sim(ghostfsi::load_case_file(
+        std::string(GHOSTFSI_SOURCE_DIR) + "/cases/still_water.toml",
+        {"fluid.h_over_dx=1.21",
+         fmt::format("fluid.region[0].lattice_equilibrium={}", equilibrium ? "true" : "false")}));
+    sim.initialise();
+    const auto& f = sim.fluid();
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (f.x[i] < 1.0 || f.x[i] > 3.0 || f.y[i] < 0.5 || f.y[i] > 1.5) continue;
+      sum += f.ay[i];
+      ++n;
+    }
+    return sum / n;
+  };
+  const double g = 9.81, m1 = 0.992662742176158;
+  const double c2 = 80.0 * 80.0, depth = 1.0;
+  // The two corrections multiply to 1e-5 g, which the sum leaves out (measured -0.08688 against
+  // -0.08702 m/s^2); with the start at equilibrium 5e-8 m/s^2 is left.
+  EXPECT_NEAR(interior_ay(false), -((1.0 - m1) + g * depth / c2) * g, 1e-4 * g);
+  EXPECT_LT(std::abs(interior_ay(true)), 1e-6 * g);
 }
 
 }  // namespace

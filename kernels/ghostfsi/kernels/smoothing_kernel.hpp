@@ -99,4 +99,23 @@ inline constexpr double kMaxSupportOverH = CubicSpline::support_over_h > Wendlan
                                                ? CubicSpline::support_over_h
                                                : WendlandC2::support_over_h;
 
+// M1'_xx of the square lattice of spacing dx: the SPH gradient sum_j V_j (f_j - f_i) grad W_ij
+// of f = x at a lattice point, 1 where the lattice sum is exact. A hydrostatic column on the
+// lattice holds still only where its pressure gradient is rho g / M1'_xx (benchmarks/
+// lattice_stability prints the same number).
+template <class Kernel>
+double lattice_gradient_moment(const Kernel& kernel, double dx) {
+  const double rc = kernel.support_radius();
+  const int n = static_cast<int>(std::ceil(rc / dx));
+  double sum = 0.0;
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      const double x = i * dx, y = j * dx;
+      const double r = std::hypot(x, y);
+      if (r > 0.0 && r < rc) sum -= x * x * kernel.f(r);  // grad W = x F, f_j - f_i = -x_ij
+    }
+  }
+  return sum * dx * dx;
+}
+
 }  // namespace ghostfsi::kernels
