@@ -244,8 +244,9 @@ FluidRegionSpec parse_region(const Table& t, const std::string& label) {
     r.free_surface_y = t.number("free_surface_y", "height of the free surface, m");
     r.lattice_equilibrium =
         t.boolean_or("lattice_equilibrium", false,
-                     "start at the square lattice's own hydrostatic equilibrium (pressure gradient "
-                     "rho0 g / M1'_xx) instead of rho0 g, so that the interior does not settle");
+                     "start at the square lattice's own hydrostatic equilibrium, dp/dy = -rho g / "
+                     "M1'_xx with the fluid's density, instead of p = rho0 g (H - y), so that the "
+                     "interior does not settle and ring");
   }
   return r;
 }
