@@ -111,7 +111,7 @@ LatticeCalibration calibrate_lattice_pressure(KernelKind kind, double h, double 
     LatticeCalibration c;
     c.dx = dx;
     c.R = kernel.support_radius();
-    const NormalSums full = lattice_sums(kernel, dx, std::numeric_limits<double>::infinity());
+    const double full = kernels::lattice_gradient_moment(kernel, dx);  // nn = tt off the walls
     for (int k = 0; (k + 0.5) * dx < c.R; ++k) {
       if (k == LatticeCalibration::kMaxRows)
         throw SimulationError("the lattice calibration holds at most 8 rows");
@@ -119,8 +119,8 @@ LatticeCalibration calibrate_lattice_pressure(KernelKind kind, double h, double 
       const NormalSums gh = ghost_sums(kernel, (k + 0.5) * dx, a_cr);
       LatticeCalibration::Row r;
       r.residual = lat.grad + gh.grad;  // the full lattice's is zero
-      r.normal = weight(full.nn - lat.nn, gh.nn, full.nn);
-      r.tangential = weight(full.tt - lat.tt, gh.tt, full.tt);
+      r.normal = weight(full - lat.nn, gh.nn, full);
+      r.tangential = weight(full - lat.tt, gh.tt, full);
       if (!(r.normal >= 0.0 && r.tangential >= 0.0)) {
         throw CaseError(fmt::format(
             "boundary.ghost_pressure = \"calibrated\": at h/dx = {:.4g} the lattice's row {} "
