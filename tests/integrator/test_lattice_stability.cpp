@@ -48,7 +48,7 @@ class LatticeMode {
 
   // A(t) / A(0), the displacement projected on the seeded mode.
   [[nodiscard]] double amplitude() const {
-    const auto& f = const_cast<Simulation&>(sim_).fluid();
+    const auto& f = sim_.fluid();
     double a = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) {
       const auto& p = x0_.at(f.id[i]);
