@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "boundary/open_boundary.hpp"
@@ -34,9 +35,16 @@ FluidState make_initial_state(const Case& c) {
   const double c2 = f.c0 * f.c0;
   // The lattice sums a linear pressure's gradient to M1'_xx of it (1.001 for the cubic spline at
   // h/dx = 1.25, 0.9927 at 1.21). Started at rho0 g (H - y), the interior settles by the rest
-  // and by the density's own p / (rho c^2), and the column rings (README, "Walls").
-  const double m1 = with_kernel(
-      f.kernel, f.h(), [&](const auto& k) { return kernels::lattice_gradient_moment(k, dx); });
+  // and by the density's own p / (rho c^2), and the column rings (README, "Walls"). Only a
+  // region that starts at the lattice's equilibrium pays for the lattice sum.
+  const bool any_equilibrium = std::any_of(c.regions.begin(), c.regions.end(), [](const auto& r) {
+    return r.initial == InitialField::hydrostatic && r.lattice_equilibrium;
+  });
+  const double m1 =
+      any_equilibrium
+          ? with_kernel(f.kernel, f.h(),
+                        [&](const auto& k) { return kernels::lattice_gradient_moment(k, dx); })
+          : 1.0;
   std::vector<std::size_t> per_region(c.regions.size(), 0);
   FluidState s;
   auto push = [&](double x, double y, double u, double v, double p) {
