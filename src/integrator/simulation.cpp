@@ -587,6 +587,12 @@ double Simulation::momentum_scale() const {
   return comm_->sum(sum);
 }
 
+double Simulation::fluid_mass() const {
+  double m = 0.0;
+  for (std::size_t i = 0; i < s_.n_owned; ++i) m += s_.m[i];
+  return comm_->sum(m);
+}
+
 double Simulation::kinetic_energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < s_.n_owned; ++i) {
@@ -1036,6 +1042,8 @@ io::Summary Simulation::run(const RunOptions& opt) {
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
     const double n_fluid = comm_->sum(static_cast<double>(s_.n_owned));
     summary.set("n_fluid", static_cast<std::int64_t>(n_fluid));
+    // With kinetic_energy in probes.csv it gives the RMS speed, sqrt(2 KE / M), of any case.
+    if (case_.has_fluid) summary.set("fluid_mass", fluid_mass());
     summary.set("n_nodes", static_cast<std::int64_t>(structure_ ? structure_->num_nodes() : 0));
     summary.set("n_segments",
                 static_cast<std::int64_t>(structure_ ? structure_->segments().size() : 0));

@@ -87,6 +87,7 @@ class Simulation {
   // Sums over every rank's particles (collective calls in a run on several ranks).
   [[nodiscard]] std::array<double, 2> momentum() const;
   [[nodiscard]] double kinetic_energy() const;
+  [[nodiscard]] double fluid_mass() const;      // kg per metre of span
   [[nodiscard]] double momentum_scale() const;  // sum m |v|, to make momentum errors relative
   [[nodiscard]] const parallel::Communicator& communicator() const { return *comm_; }
   [[nodiscard]] const FluidDecomposition& decomposition() const { return decomp_; }
