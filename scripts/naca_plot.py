@@ -307,9 +307,21 @@ def read_reference(ref):
     p_in, U = float(m.group(1)), float(m.group(2))
     d = np.loadtxt(cp_path, comments="#")
     # Columns: x/c, upper, x, y, p_kin, Cp_outletRef, Cp_inletRef, pMean_kin, CpMean_outletRef.
-    out["cp"] = {"x_over_c": d[:, 0], "upper": d[:, 1].astype(int), "cp_t_end": d[:, 6],
-                 "cp_mean": (d[:, 7] - p_in) / (0.5 * U * U)}
+    out["cp"] = {"x_over_c": d[:, 0], "upper": d[:, 1].astype(int), "x": d[:, 2], "y": d[:, 3],
+                 "cp_t_end": d[:, 6], "cp_mean": (d[:, 7] - p_in) / (0.5 * U * U)}
     return out
+
+
+def pressure_force_coefficients(x, y, cp, chord):
+    """(cd, cl) of the pressure alone, -(sum of Cp n ds) / c, over surface stations in the order
+    of a closed loop, each standing for the surface between the half-way points to its two
+    neighbours; n is the outward normal whichever way the loop runs."""
+    P = np.stack([x, y], 1)
+    t = 0.5 * (np.roll(P, -1, 0) - np.roll(P, 1, 0))
+    area = 0.5 * np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1])
+    n = np.stack([t[:, 1], -t[:, 0]], 1) * (1.0 if area > 0 else -1.0)
+    c = -(cp[:, None] * n).sum(0) / chord
+    return float(c[0]), float(c[1])
 
 
 def cp_rms(x_ours, up_ours, cp_ours, ref_cp, key, x_min=None):
@@ -481,6 +493,13 @@ def analyse(args):
             f.write("{:.9g},{:.9g},{:.9g}\n".format(*row))
     st = force_statistics(tt, cl, cd, args.t_from, args.t_to, args.smooth)
     metrics.update(st)
+    # The pressure and viscous parts over the same window, where probes.csv has them: the
+    # pressure part is what the reference's mean Cp can be checked against (cl_pressure_ref).
+    for part in ("pressure", "viscous"):
+        kx, ky = f"{args.body}.fx_{part}", f"{args.body}.fy_{part}"
+        if kx in pr and ky in pr:
+            metrics[f"cl_{part}"] = window_mean(tt, pr[ky] / (q * args.chord), st["t0"], st["t1"])
+            metrics[f"cd_{part}"] = window_mean(tt, pr[kx] / (q * args.chord), st["t0"], st["t1"])
     metrics["strouhal"] = st["frequency_hz"] * args.chord / args.U
 
     # p_ref: a number, or a probe's pressure averaged over the same window.
@@ -518,6 +537,9 @@ def analyse(args):
         metrics["cl_rel_error"] = (metrics["cl_mean"] - ref["cl"]) / ref["cl"]
         metrics["cd_rel_error"] = (metrics["cd_mean"] - ref["cd"]) / ref["cd"]
         metrics["strouhal_rel_error"] = (metrics["strouhal"] - ref["st"]) / ref["st"]
+        rc = ref["cp"]
+        metrics["cd_pressure_ref"], metrics["cl_pressure_ref"] = pressure_force_coefficients(
+            rc["x"], rc["y"], rc["cp_mean"], args.chord)
         if cp is not None:
             for name, cps in (("segment", cp_f), ("fluid", cp_fl)):
                 metrics[f"cp_rms_{name}"] = cp_rms(cp["x_over_c"], up, cps, ref["cp"], "cp_mean")
@@ -719,6 +741,14 @@ def self_test():
         ]
         if mtr["periods"] < 3:
             checks.append(("whole periods", mtr["periods"], 3, 0))
+        # Cp = a y on a circle of radius R: -(closed sum of Cp n ds) = -a pi R^2 in y, whichever
+        # way the loop runs (400 stations: the midpoint rule's (2 pi / 400)^2 = 2.5e-4 relative).
+        phi = np.linspace(0.0, 2.0 * np.pi, 400, endpoint=False)
+        for name, sgn in (("counter-clockwise", 1.0), ("clockwise", -1.0)):
+            cx, cy = 0.5 * np.cos(sgn * phi), 0.5 * np.sin(sgn * phi)
+            cdp, clp = pressure_force_coefficients(cx, cy, 0.3 * cy, 2.0)
+            checks += [(f"pressure cl of Cp = 0.3 y, circle {name}", clp, -0.3 * np.pi * 0.25 / 2, 1e-4),
+                       (f"pressure cd of Cp = 0.3 y, circle {name}", cdp, 0.0, 1e-12)]
         # The reference's own history through the same code: its summary's means.
         if os.path.isdir(REFERENCE):
             r = read_reference(REFERENCE)
