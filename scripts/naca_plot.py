@@ -747,7 +747,8 @@ def self_test():
         for name, sgn in (("counter-clockwise", 1.0), ("clockwise", -1.0)):
             cx, cy = 0.5 * np.cos(sgn * phi), 0.5 * np.sin(sgn * phi)
             cdp, clp = pressure_force_coefficients(cx, cy, 0.3 * cy, 2.0)
-            checks += [(f"pressure cl of Cp = 0.3 y, circle {name}", clp, -0.3 * np.pi * 0.25 / 2, 1e-4),
+            checks += [(f"pressure cl of Cp = 0.3 y, circle {name}", clp,
+                        -0.3 * np.pi * 0.25 / 2.0, 1e-4),
                        (f"pressure cd of Cp = 0.3 y, circle {name}", cdp, 0.0, 1e-12)]
         # The reference's own history through the same code: its summary's means.
         if os.path.isdir(REFERENCE):
