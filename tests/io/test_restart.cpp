@@ -155,6 +155,12 @@ TEST(Outputs, RunWritesFieldsProbesSummary) {
                           "\"velocity_l2_error\":", "\"kinetic_energy_error\":"}) {
     EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
   }
+  // 400 particles of rho dx^2: the Taylor-Green pressure's cosines sum to zero over the periodic
+  // lattice and the state equation is linear, so the mass is N rho0 dx^2 (rho0 = 1 kg/m^3 in the
+  // case) = 1 kg/m to round-off; summary.json prints 10 significant digits.
+  const auto at = summary.find("\"fluid_mass\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_NEAR(std::stod(summary.substr(at + 14)), 400 * 1.0 * 0.05 * 0.05, 1e-9);
   ghostfsi::io::H5File idx((out / "fields.h5").string(), ghostfsi::io::H5File::Mode::read);
   const auto times = idx.read_doubles("time");
   ASSERT_EQ(times.size(), 3U);  // t = 0, 0.1, 0.2
