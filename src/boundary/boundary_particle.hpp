@@ -145,12 +145,15 @@ GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
     ax += visc.x;
     ay += visc.y;
   }
+  const double wr = kernel.w(r);
   if constexpr (Shift) {
-    const double w = k.m * inv_r * inv_r * inv_r;  // (12) with m_k / m_i
+    const double w = model.delta_plus
+                         ? k.vol * kernels::delta_plus_shift_weight(F, wr * model.inv_w_dx)
+                         : k.m * inv_r * inv_r * inv_r;  // (12) with m_k / m_i
     sums.sh_x += k.dx * w;
     sums.sh_y += k.dy * w;
   }
-  const double wv = kernel.w(r) * k.vol;
+  const double wv = wr * k.vol;
   sums.sw += wv;
   sums.sdw += (pi.rho - k.rho) * wv;
   return {{ax, ay}, visc};

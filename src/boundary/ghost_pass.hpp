@@ -51,8 +51,9 @@ struct GhostWorkspace {
 
 struct GhostPassInputs {
   sph::PairInputs fluid;
-  const double* p;             // pressure at the evaluation time
-  const double* shift_factor;  // beta v_max dt r0^2 / m_i of each particle, from the fluid pass
+  const double* p;  // pressure at the evaluation time
+  const double*
+      shift_factor;  // each particle's factor on its displacement sums, from the fluid pass
 };
 
 // Adds the ghosts' terms to out (rates and displacement) and fills ws.seg_fx/fy.

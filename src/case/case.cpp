@@ -90,6 +90,15 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   f.density_filter_every = static_cast<int>(every);
   f.shifting_beta =
       t.non_negative_or("shifting_beta", 0.0, "beta of the particle displacement (12)");
+  f.shifting_delta_plus =
+      t.choice("shifting", "xu", {"xu", "delta_plus"},
+               "particle displacement: (12) of Xu et al., or delta+-SPH's (Sun et al. 2017)") ==
+      "delta_plus";
+  if (f.shifting_delta_plus && f.shifting_beta <= 0.0) {
+    t.fail("shifting",
+           "chooses the displacement, which is off: set fluid.shifting_beta > 0 (1 is "
+           "Sun et al.'s strength) or drop this key");
+  }
   f.shifting_velocity_correction =
       t.boolean_or("shifting_velocity_correction", false,
                    "velocity of the displaced particle corrected by (grad v) dr");

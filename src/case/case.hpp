@@ -35,6 +35,10 @@ struct FluidSpec {
   std::array<double, 2> body_force{0.0, 0.0};  // gravity or driving force, m/s^2
   int density_filter_every = 0;                // steps between density corrections (14); 0 = never
   double shifting_beta = 0.0;                  // beta of the particle displacement (12); 0 = off
+  // Which displacement shifting_beta scales: the paper's (12) of Xu et al. 2009, or the
+  // kernel-gradient one of delta+-SPH (Sun et al. 2017), with beta the factor on its
+  // CFL Ma (2h)^2. Not the paper's.
+  bool shifting_delta_plus = false;
   // Tensile instability control (Sun et al. 2018): a particle at negative pressure takes the
   // pressure term of (7) as a difference, p_j - p_i, instead of a sum. Not the paper's.
   bool tensile_control = false;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "case/case.hpp"
+#include "ghostfsi/kernels/smoothing_kernel.hpp"
 
 namespace ghostfsi::sph {
 
@@ -15,6 +16,12 @@ struct FluidModel {
   double alpha = 0.0;
   double gx = 0.0, gy = 0.0;
   double beta = 0.0;  // particle displacement (12)
+  // delta+-SPH's displacement instead of (12): dr = -beta CFL Ma (2h)^2 sum V_j
+  // (1 + R (W_ij / W(dx))^4) grad W_ij (Sun et al. 2017, R = 0.2). Its gradient form sees
+  // the ghosts' volumes, so a particle at its lattice distance from a wall is not pushed off
+  // it; the (W/W(dx))^4 term keeps pairs from closing where the kernel gradient vanishes.
+  bool delta_plus = false;
+  double inv_w_dx = 0.0;  // 1 / W(dx), dx the initial spacing
   // Where p_i < 0, (7) takes p_j - p_i: the pair sum of the pressures pulls particles
   // together at negative pressure (the tensile instability); their difference does not.
   bool tensile_control = false;
@@ -48,6 +55,9 @@ inline FluidModel make_fluid_model(const FluidSpec& f) {
   m.gx = f.body_force[0];
   m.gy = f.body_force[1];
   m.beta = f.shifting_beta;
+  m.delta_plus = f.shifting_delta_plus;
+  m.inv_w_dx = 1.0 / (f.kernel == KernelKind::cubic_spline ? kernels::CubicSpline(m.h).w(f.dx)
+                                                           : kernels::WendlandC2(m.h).w(f.dx));
   m.tensile_control = f.tensile_control;
   m.shift_velocity_correction = f.shifting_velocity_correction && f.shifting_beta > 0.0;
   return m;

@@ -43,7 +43,7 @@ struct PairOutputs {
   double* drho;
   double* shift_x;  // displacement (12), m
   double* shift_y;
-  double* shift_factor = nullptr;  // if set: beta v_max dt r0^2 / m_i, for the ghost pass
+  double* shift_factor = nullptr;  // if set: the factor on the sums, for the ghost pass
 };
 
 // Without walls no pair can be cut: the line-of-sight test compiles away.
@@ -119,6 +119,7 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
   const double h = model.h;
   const double nu = model.nu;
   const double eta2 = model.eta2;
+  const double inv_wdx = model.inv_w_dx;
   const std::size_t owned = grid.cell_begin(grid.nx() * grid.ny());
   if constexpr (Shift) {
     if (scratch.r_sum.size() < owned) scratch.r_sum.resize(owned);
@@ -189,13 +190,21 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
         sj.ay -= k * mi * dvy;
       }
       if constexpr (Shift) {
-        const double inv_r3 = inv_r * inv_r * inv_r;  // (12): x_ij/|x_ij|^3 m_j
-        sh_x += dx * (mj * inv_r3);
-        sh_y += dy * (mj * inv_r3);
-        sj.sx = -dx * (mi * inv_r3);
-        sj.sy = -dy * (mi * inv_r3);
-        rs += r;  // (13)
-        nn += 1.0;
+        if (model.delta_plus) {
+          const double g = kernels::delta_plus_shift_weight(F, kernel.w(r) * inv_wdx);
+          sh_x += dx * (in.vol[j] * g);
+          sh_y += dy * (in.vol[j] * g);
+          sj.sx = -dx * (voli * g);
+          sj.sy = -dy * (voli * g);
+        } else {
+          const double inv_r3 = inv_r * inv_r * inv_r;  // (12): x_ij/|x_ij|^3 m_j
+          sh_x += dx * (mj * inv_r3);
+          sh_y += dy * (mj * inv_r3);
+          sj.sx = -dx * (mi * inv_r3);
+          sj.sy = -dy * (mi * inv_r3);
+          rs += r;  // (13)
+          nn += 1.0;
+        }
       }
       return sj;
     };
@@ -203,9 +212,7 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
     if constexpr (Sight::active) sight.gather(in.x[i], in.y[i], walls_near);
     for_each_visible_neighbour<Sight>(walls_near, forward, nf, in.x, in.y, i, rc2,
                                       [&](std::uint32_t j, double dx, double dy, double r2)
-                                          GHOSTFSI_INLINE_LAMBDA {
-                                            add(pair(j, dx, dy, r2));
-                                          });
+                                          GHOSTFSI_INLINE_LAMBDA { add(pair(j, dx, dy, r2)); });
     if (nh > 0) {
       for_each_visible_neighbour<Sight>(walls_near, halo, nh, in.x, in.y, i, rc2,
                                         [&](std::uint32_t j, double dx, double dy, double r2)
@@ -227,8 +234,10 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
       out.ay[i] += model.gy;
       out.drho[i] *= in.rho[i];
       if constexpr (Shift) {
+        // delta+: beta CFL Ma (2h)^2 = 4 h beta v_max dt; (12): beta v_max dt r0^2 / m_i.
         const double r0 = n_near[i] > 0.0 ? r_sum[i] / n_near[i] : 0.0;
-        const double s = shift_scale * r0 * r0 / in.m[i];
+        const double s =
+            model.delta_plus ? -4.0 * h * shift_scale : shift_scale * r0 * r0 / in.m[i];
         out.shift_x[i] *= s;
         out.shift_y[i] *= s;
         if (out.shift_factor != nullptr) out.shift_factor[i] = s;

@@ -104,6 +104,14 @@ TEST(CaseValidation, CalibratedGhostPressureNeedsGhosts) {
   EXPECT_NE(e.find("method = \"mirror\""), std::string::npos) << e;
 }
 
+// Choosing a displacement that is switched off would silently do nothing: it is refused.
+TEST(CaseValidation, DeltaPlusDisplacementNeedsABeta) {
+  const auto e = error_of(base, {"fluid.shifting=\"delta_plus\""});
+  EXPECT_NE(e.find("fluid.shifting"), std::string::npos) << e;
+  EXPECT_NE(e.find("shifting_beta > 0"), std::string::npos) << e;
+  EXPECT_EQ(error_of(base, {"fluid.shifting=\"delta_plus\"", "fluid.shifting_beta=1.0"}), "");
+}
+
 TEST(CaseValidation, WrongTypeSaysWhatIsExpected) {
   const auto e = error_of(ghostfsi::testing::replace_once(base, "c0 = 10.0", "c0 = \"10 m/s\""));
   EXPECT_NE(e.find("fluid.c0"), std::string::npos) << e;

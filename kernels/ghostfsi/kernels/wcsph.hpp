@@ -35,6 +35,14 @@ inline double morris_viscosity_coefficient(double mj, double mu_i, double mu_j, 
   return mj * (mu_i + mu_j) * xij_dot_gradw / (rhoi * rhoj * (r2 + eta2));
 }
 
+// Pair weight of delta+-SPH's particle displacement (Sun et al. 2017) on x_ij:
+// (1 + R (W_ij / W(dx))^4) F(r_ij), with grad_i W_ij = x_ij F and R = 0.2. Without the
+// fourth-power term a cubic spline's gradient vanishes as r -> 0 and lets pairs close.
+inline double delta_plus_shift_weight(double F, double w_over_wdx) {
+  const double w2 = w_over_wdx * w_over_wdx;
+  return F * (1.0 + 0.2 * w2 * w2);
+}
+
 // Linear equation of state (10): p = p0 + c^2 (rho - rho0).
 inline double pressure_from_density(double rho, double rho0, double c2, double p0) {
   return p0 + c2 * (rho - rho0);
