@@ -51,9 +51,8 @@ struct GhostWorkspace {
 
 struct GhostPassInputs {
   sph::PairInputs fluid;
-  const double* p;  // pressure at the evaluation time
-  const double*
-      shift_factor;  // each particle's factor on its displacement sums, from the fluid pass
+  const double* p;             // pressure at the evaluation time
+  const double* shift_factor;  // factor on each particle's displacement sums, from the fluid pass
 };
 
 // Adds the ghosts' terms to out (rates and displacement) and fills ws.seg_fx/fy.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ghostfsi/kernels/smoothing_kernel.hpp"
 #include "ghostfsi/parallel/cell_grid.hpp"
 #include "sph/fluid_pass.hpp"
 
@@ -94,6 +95,31 @@ TEST(DeltaPlusDisplacement, SendsAMovedParticleBackAndLeavesTheLatticeAlone) {
     }
   }
   EXPECT_EQ(checked, 1);
+}
+
+// The pass's displacement of the moved particle against the sum written out over every other
+// particle: -4 h scale sum_j V_j (1 + 0.2 (W_ij / W(dx))^4) F_ij x_ij.
+TEST(DeltaPlusDisplacement, IsSunEtAlsSumOverTheNeighbours) {
+  const double dx = 0.01, h = 1.3 * dx, scale = 1e-4;
+  const Lattice l = displace(dx, 10 * 20 + 10, 0.2, -0.1, scale);
+  const ghostfsi::kernels::CubicSpline w(h);
+  const double xi = 10.7 * dx, yi = 10.4 * dx;
+  double ex = 0.0, ey = 0.0;
+  std::size_t self = l.x.size();
+  for (std::size_t k = 0; k < l.x.size(); ++k) {
+    const double rx = xi - l.x[k], ry = yi - l.y[k], r = std::hypot(rx, ry);
+    if (r < 1e-12) {
+      self = k;
+      continue;
+    }
+    if (r >= 2.0 * h) continue;
+    const double g = w.f(r) * (1.0 + 0.2 * std::pow(w.w(r) / w.w(dx), 4));
+    ex -= 4.0 * h * scale * dx * dx * g * rx;
+    ey -= 4.0 * h * scale * dx * dx * g * ry;
+  }
+  ASSERT_LT(self, l.x.size());
+  EXPECT_NEAR(l.sx[self], ex, 1e-12 * std::hypot(ex, ey));
+  EXPECT_NEAR(l.sy[self], ey, 1e-12 * std::hypot(ex, ey));
 }
 
 TEST(DeltaPlusDisplacement, ScalesWithBetaVmaxDt) {
