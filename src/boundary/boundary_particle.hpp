@@ -110,7 +110,7 @@ struct PressureWeights {
 inline constexpr PressureWeights kPaperPressure{1.0, false, 1.0, 1.0, {0.0, 0.0}};
 
 // Acceleration of i due to k, (7) with (8)-(9), and k's terms in (6), (12) and (14).
-template <class Kernel, bool Viscous, bool ArtVisc, bool Shift>
+template <class Kernel, bool Viscous, bool ArtVisc, int Shift>
 GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
     const Kernel& kernel, const sph::FluidModel& model, const NearWallParticle& pi,
     const BoundaryParticle& k, BoundarySums& sums, const PressureWeights& pw = kPaperPressure) {
@@ -147,7 +147,7 @@ GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
   }
   const double wr = kernel.w(r);
   if constexpr (Shift) {
-    const double w = model.delta_plus
+    const double w = Shift == sph::kShiftDeltaPlus
                          ? k.vol * kernels::delta_plus_shift_weight(F, wr * model.inv_w_dx)
                          : k.m * inv_r * inv_r * inv_r;  // (12) with m_k / m_i
     sums.sh_x += k.dx * w;
@@ -167,7 +167,7 @@ GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
 // differences as the fluid pass does with its neighbours. The segments do not take it: they
 // take the sum, which is the wall's pressure (26), so the wall still feels the suction, and the
 // fluid's momentum then balances the segment forces only where no particle is below p = 0.
-template <bool Viscous, bool Shift>
+template <bool Viscous, int Shift>
 GHOSTFSI_FORCE_INLINE void finish_near_wall_particle(
     std::uint32_t i, const kernels::CandidateList& cands, const SegmentAccelerations& acc,
     double mi, double rhoi, const BoundarySums& sums, double shift_factor,

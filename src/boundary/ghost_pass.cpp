@@ -62,7 +62,7 @@ void add_corner_residuals(const LatticeCalibration& cal, const kernels::Candidat
   }
 }
 
-template <class Kernel, bool Viscous, bool ArtVisc, bool Shift>
+template <class Kernel, bool Viscous, bool ArtVisc, int Shift>
 void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                      const WallSegments& walls, const sph::FluidModel& model,
                      const GhostSettings& set, const GhostPassInputs& gin,

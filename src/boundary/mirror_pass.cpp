@@ -187,7 +187,7 @@ bool corner_image(kernels::Vec2 xi, kernels::Vec2 xj, double R2,
 
 namespace {
 
-template <class Kernel, bool Viscous, bool ArtVisc, bool Shift>
+template <class Kernel, bool Viscous, bool ArtVisc, int Shift>
 void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                       const WallSegments& walls, const sph::FluidModel& model,
                       const GhostPassInputs& gin, const sph::PairOutputs& out,

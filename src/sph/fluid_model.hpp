@@ -40,7 +40,15 @@ struct FluidModel {
   [[nodiscard]] bool viscous() const { return nu > 0.0; }
   [[nodiscard]] bool artificial_viscosity() const { return alpha > 0.0; }
   [[nodiscard]] bool shifting() const { return beta > 0.0; }
+  // The displacement as the passes' compile-time switch: kNoShift, kShiftXu or kShiftDeltaPlus.
+  [[nodiscard]] int shift_kind() const;
 };
+
+inline constexpr int kNoShift = 0, kShiftXu = 1, kShiftDeltaPlus = 2;
+inline int FluidModel::shift_kind() const {
+  if (!shifting()) return kNoShift;
+  return delta_plus ? kShiftDeltaPlus : kShiftXu;
+}
 
 inline FluidModel make_fluid_model(const FluidSpec& f) {
   FluidModel m;

@@ -110,7 +110,7 @@ struct FluidPassScratch {
 // with their signs: every term of (6)-(9) and (12) is symmetric in i and j up to the sign of
 // x_ij and v_ij (kernels/wcsph.hpp), so the momentum the pair gives i is exactly what it takes
 // from j. The tensile control's pressure share is each particle's own and is taken per side.
-template <class Kernel, bool Viscous, bool ArtVisc, bool Shift, class Sight = NoSight>
+template <class Kernel, bool Viscous, bool ArtVisc, int Shift, class Sight = NoSight>
 void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const FluidModel& model,
                 const PairInputs& in, const PairOutputs& out, double shift_scale,
                 FluidPassScratch& scratch, const Sight& sight = Sight{}) {
@@ -190,7 +190,7 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
         sj.ay -= k * mi * dvy;
       }
       if constexpr (Shift) {
-        if (model.delta_plus) {
+        if constexpr (Shift == kShiftDeltaPlus) {
           const double g = kernels::delta_plus_shift_weight(F, kernel.w(r) * inv_wdx);
           sh_x += dx * (in.vol[j] * g);
           sh_y += dy * (in.vol[j] * g);
@@ -237,7 +237,7 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
         // delta+: beta CFL Ma (2h)^2 = 4 h beta v_max dt; (12): beta v_max dt r0^2 / m_i.
         const double r0 = n_near[i] > 0.0 ? r_sum[i] / n_near[i] : 0.0;
         const double s =
-            model.delta_plus ? -4.0 * h * shift_scale : shift_scale * r0 * r0 / in.m[i];
+            Shift == kShiftDeltaPlus ? -4.0 * h * shift_scale : shift_scale * r0 * r0 / in.m[i];
         out.shift_x[i] *= s;
         out.shift_y[i] *= s;
         if (out.shift_factor != nullptr) out.shift_factor[i] = s;

@@ -17,31 +17,32 @@ decltype(auto) with_kernel(KernelKind kind, double h, F&& f) {
   return f(kernels::WendlandC2(h));
 }
 
-// Calls f(kernel, Viscous, ArtVisc, Shift) with the switches as std::bool_constant.
+// Calls f(kernel, Viscous, ArtVisc, Shift) with the switches as std::bool_constant and the
+// displacement's kind (fluid_model.hpp) as std::integral_constant<int>.
 template <class F>
 void dispatch_physics(KernelKind kind, const FluidModel& m, F&& f) {
   with_kernel(kind, m.h, [&](const auto& k) {
     using T = std::true_type;
     using N = std::false_type;
-    const int key =
-        (m.viscous() ? 4 : 0) | (m.artificial_viscosity() ? 2 : 0) | (m.shifting() ? 1 : 0);
-    switch (key) {
+    auto with_shift = [&](auto visc, auto art) {
+      switch (m.shift_kind()) {
+        case kNoShift:
+          return f(k, visc, art, std::integral_constant<int, kNoShift>{});
+        case kShiftXu:
+          return f(k, visc, art, std::integral_constant<int, kShiftXu>{});
+        default:
+          return f(k, visc, art, std::integral_constant<int, kShiftDeltaPlus>{});
+      }
+    };
+    switch ((m.viscous() ? 2 : 0) | (m.artificial_viscosity() ? 1 : 0)) {
       case 0:
-        return f(k, N{}, N{}, N{});
+        return with_shift(N{}, N{});
       case 1:
-        return f(k, N{}, N{}, T{});
+        return with_shift(N{}, T{});
       case 2:
-        return f(k, N{}, T{}, N{});
-      case 3:
-        return f(k, N{}, T{}, T{});
-      case 4:
-        return f(k, T{}, N{}, N{});
-      case 5:
-        return f(k, T{}, N{}, T{});
-      case 6:
-        return f(k, T{}, T{}, N{});
+        return with_shift(T{}, N{});
       default:
-        return f(k, T{}, T{}, T{});
+        return with_shift(T{}, T{});
     }
   });
 }
