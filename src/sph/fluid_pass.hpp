@@ -121,7 +121,9 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
   const double eta2 = model.eta2;
   const double inv_wdx = model.inv_w_dx;
   const std::size_t owned = grid.cell_begin(grid.nx() * grid.ny());
-  if constexpr (Shift) {
+  // Only (12) scales by the mean neighbour distance (13); delta+ needs no such sums.
+  constexpr bool kMeanSpacing = Shift == kShiftXu;
+  if constexpr (kMeanSpacing) {
     if (scratch.r_sum.size() < owned) scratch.r_sum.resize(owned);
     if (scratch.n_near.size() < owned) scratch.n_near.resize(owned);
   }
@@ -130,7 +132,8 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
   auto begin = [&](std::uint32_t lo, std::uint32_t hi) {
     for (std::uint32_t i = lo; i < hi; ++i) {
       out.ax[i] = out.ay[i] = out.drho[i] = 0.0;
-      if constexpr (Shift) out.shift_x[i] = out.shift_y[i] = r_sum[i] = n_near[i] = 0.0;
+      if constexpr (Shift) out.shift_x[i] = out.shift_y[i] = 0.0;
+      if constexpr (kMeanSpacing) r_sum[i] = n_near[i] = 0.0;
     }
   };
   auto add = [&](const FluidShare& s) GHOSTFSI_INLINE_LAMBDA {
@@ -140,6 +143,8 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
     if constexpr (Shift) {
       out.shift_x[s.j] += s.sx;
       out.shift_y[s.j] += s.sy;
+    }
+    if constexpr (kMeanSpacing) {
       r_sum[s.j] += s.r;
       n_near[s.j] += 1.0;
     }
@@ -224,6 +229,8 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
     if constexpr (Shift) {
       out.shift_x[i] += sh_x;
       out.shift_y[i] += sh_y;
+    }
+    if constexpr (kMeanSpacing) {
       r_sum[i] += rs;
       n_near[i] += nn;
     }
@@ -235,9 +242,11 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
       out.drho[i] *= in.rho[i];
       if constexpr (Shift) {
         // delta+: beta CFL Ma (2h)^2 = 4 h beta v_max dt; (12): beta v_max dt r0^2 / m_i.
-        const double r0 = n_near[i] > 0.0 ? r_sum[i] / n_near[i] : 0.0;
-        const double s =
-            Shift == kShiftDeltaPlus ? -4.0 * h * shift_scale : shift_scale * r0 * r0 / in.m[i];
+        double s = -4.0 * h * shift_scale;
+        if constexpr (kMeanSpacing) {
+          const double r0 = n_near[i] > 0.0 ? r_sum[i] / n_near[i] : 0.0;
+          s = shift_scale * r0 * r0 / in.m[i];
+        }
         out.shift_x[i] *= s;
         out.shift_y[i] *= s;
         if (out.shift_factor != nullptr) out.shift_factor[i] = s;
