@@ -109,6 +109,15 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   }
   f.tensile_control = t.boolean_or(
       "tensile_control", false, "pressure term (7) as a difference where p < 0 (Sun et al. 2018)");
+  f.pressure_difference =
+      t.choice("pressure_term", "sum", {"sum", "difference"},
+               "pressure term of (7): the paper's sum p_i/rho_i^2 + p_j/rho_j^2, or the "
+               "difference p_j/rho_j^2 - p_i/rho_i^2") == "difference";
+  if (f.pressure_difference && f.tensile_control) {
+    t.fail("tensile_control",
+           "is contained in fluid.pressure_term = \"difference\", which takes p_j - p_i at "
+           "every pressure; drop one of the two keys");
+  }
   // A periodic box must hold a whole number of particle spacings or the lattice will not tile.
   auto check_tiles = [&](double len, const char* axis) {
     const double n = len / f.dx;
@@ -437,11 +446,12 @@ Case load_case(const CaseDocument& doc) {
         "pressure term of the ghosts: the paper's symmetric (26), consistent, or calibrated");
     c.boundary.consistent_pressure = gp == "consistent";
     c.boundary.calibrated_pressure = gp == "calibrated";
-    if (gp != "symmetric" && c.fluid.tensile_control) {
+    if (gp != "symmetric" && (c.fluid.tensile_control || c.fluid.pressure_difference)) {
       // Both rewrite the boundary particles' pressure term; together they would count it twice.
       b->fail("ghost_pressure",
-              fmt::format("\"{}\" cannot be combined with fluid.tensile_control = "
-                          "true; use \"symmetric\" or turn the control off",
+              fmt::format("\"{}\" cannot be combined with fluid.tensile_control = true or "
+                          "fluid.pressure_term = \"difference\"; use \"symmetric\" or the "
+                          "sum of (7)",
                           gp));
     }
     if (gp != "symmetric" && c.boundary.method == BoundaryMethod::mirror) {

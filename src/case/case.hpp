@@ -42,6 +42,13 @@ struct FluidSpec {
   // Tensile instability control (Sun et al. 2018): a particle at negative pressure takes the
   // pressure term of (7) as a difference, p_j - p_i, instead of a sum. Not the paper's.
   bool tensile_control = false;
+  // The pressure term of (7) as the difference p_j/rho_j^2 - p_i/rho_i^2 at every pressure.
+  // The sum of (7) gives a disordered or sheared set of particles at a pressure p a pair
+  // stiffness of order p: a weak shear stops as if the fluid were an elastic solid
+  // (cases/shear_layer.toml, README "The sum's stiffness"). The difference gives a uniform
+  // pressure no force at all. It does not conserve momentum between fluid particles; the
+  // segments keep the sum (26). Not the paper's.
+  bool pressure_difference = false;
   // The displacement (12) takes the velocity of where it lands, v += (grad v) dr
   // (src/sph/shift_correction.hpp). Not the paper's.
   bool shifting_velocity_correction = false;

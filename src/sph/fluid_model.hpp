@@ -25,11 +25,14 @@ struct FluidModel {
   // Where p_i < 0, (7) takes p_j - p_i: the pair sum of the pressures pulls particles
   // together at negative pressure (the tensile instability); their difference does not.
   bool tensile_control = false;
+  bool pressure_difference = false;        // p_j - p_i at every pressure (FluidSpec)
   bool shift_velocity_correction = false;  // v += (grad v) dr with the displacement (12)
 
-  // The particle's own share in the pressure factor of (7): P_i, or -P_i under the control.
+  // The particle's own share in the pressure factor of (7): P_i, or -P_i under the control
+  // or the difference form.
   [[nodiscard]] double own_pressure_share(double p_over_rho2) const {
-    return tensile_control && p_over_rho2 < 0.0 ? -p_over_rho2 : p_over_rho2;
+    return pressure_difference || (tensile_control && p_over_rho2 < 0.0) ? -p_over_rho2
+                                                                         : p_over_rho2;
   }
   // What a boundary pass adds times sum_k m_k grad W_ik to turn the sums with its boundary
   // particles into the differences the control asks for: 2 P_i where it acts, else 0.
@@ -67,6 +70,7 @@ inline FluidModel make_fluid_model(const FluidSpec& f) {
   m.inv_w_dx = 1.0 / (f.kernel == KernelKind::cubic_spline ? kernels::CubicSpline(m.h).w(f.dx)
                                                            : kernels::WendlandC2(m.h).w(f.dx));
   m.tensile_control = f.tensile_control;
+  m.pressure_difference = f.pressure_difference;
   m.shift_velocity_correction = f.shifting_velocity_correction && f.shifting_beta > 0.0;
   return m;
 }

@@ -36,4 +36,8 @@ if(GHOSTFSI_SYSTEM_PYTHON)
   add_test(NAME kick_vortex_self_test
            COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/kick_vortex.py --self-test)
   set_tests_properties(kick_vortex_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 60)
+  # The shear layers' pseudo-spectral reference against Michalke's inviscid growth rate.
+  add_test(NAME shear_layer_self_test
+           COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/shear_layer.py --self-test)
+  set_tests_properties(shear_layer_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()

@@ -1,6 +1,7 @@
 // The tensile instability control (fluid.tensile_control, src/sph/fluid_model.hpp): at a
 // uniform negative pressure the fluid feels no pressure force, however disordered, while the
-// walls still take the pressure (26) as without the control.
+// walls still take the pressure (26) as without the control. The difference form
+// (fluid.pressure_term = "difference") does the same at a positive pressure too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,13 +18,12 @@ using ghostfsi::Simulation;
 
 constexpr double kP = -100.0;  // Pa, everywhere
 
-// The Poiseuille channel at rest, no body force, every particle at p = kP and displaced from
+// The Poiseuille channel at rest, no body force, every particle at p and displaced from
 // its lattice site by up to 0.15 dx (a fixed sequence), so that sum_j m_j grad W_ij is not zero.
-Simulation disordered_channel(bool control) {
+Simulation disordered_channel(double p, const std::string& form) {
   const auto c = ghostfsi::load_case_file(
       std::string(GHOSTFSI_SOURCE_DIR) + "/cases/poiseuille.toml",
-      {"fluid.p0=" + std::to_string(kP), "fluid.body_force=[0.0, 0.0]",
-       std::string("fluid.tensile_control=") + (control ? "true" : "false")});
+      {"fluid.p0=" + std::to_string(p), "fluid.body_force=[0.0, 0.0]", form});
   Simulation sim(c);
   auto& f = sim.fluid();
   const double dx = c.fluid.dx;
@@ -48,8 +48,8 @@ double largest_acceleration(const Simulation& sim) {
 }
 
 TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls) {
-  const Simulation with = disordered_channel(true);
-  const Simulation without = disordered_channel(false);
+  const Simulation with = disordered_channel(kP, "fluid.tensile_control=true");
+  const Simulation without = disordered_channel(kP, "fluid.tensile_control=false");
   const auto& c = with.scene_case();
   // What a pressure difference |kP| across one spacing would give.
   const double scale = std::abs(kP) / (c.fluid.rho0 * c.fluid.dx);
@@ -70,6 +70,57 @@ TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls
   }
   const double length = c.domain.x_max - c.domain.x_min;
   EXPECT_NEAR(lower / (-kP * length), 1.0, 0.05) << "lower plate fy = " << lower << " N/m";
+}
+
+TEST(PressureTerm, UniformPositivePressurePushesNoParticleWithTheDifference) {
+  const Simulation with = disordered_channel(-kP, "fluid.pressure_term=\"difference\"");
+  const Simulation without = disordered_channel(-kP, "fluid.pressure_term=\"sum\"");
+  const auto& c = with.scene_case();
+  const double scale = std::abs(kP) / (c.fluid.rho0 * c.fluid.dx);
+  EXPECT_GT(largest_acceleration(without), 1e-2 * scale);
+  EXPECT_LT(largest_acceleration(with), 1e-10 * scale);
+  ASSERT_EQ(with.segment_force_y().size(), without.segment_force_y().size());
+  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
+    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
+}
+
+// Under a uniform positive pressure the sum's pair terms act like a repulsive pair potential,
+// which gives the particles a shear stiffness: a weak shear wave does not decay viscously but
+// stops and springs back, as in an elastic solid. The difference has no such stiffness.
+constexpr double kNu = 0.01;  // m^2/s
+constexpr double kA = 0.01;   // m/s: a shear 100 times weaker than sqrt(p0 / rho0)
+
+// u = kA sin(2 pi y) in cases/shear_layer.toml's periodic unit square at p0 = 1 Pa, rho0 = 1.
+Simulation shear_wave(const std::string& term) {
+  const auto c =
+      ghostfsi::load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/shear_layer.toml",
+                               {"fluid.dx=0.02", "fluid.nu=" + std::to_string(kNu), "fluid.p0=1.0",
+                                "fluid.pressure_term=\"" + term + "\""});
+  Simulation sim(c);
+  auto& f = sim.fluid();
+  for (std::size_t i = 0; i < f.size(); ++i) f.vx[i] = kA * std::sin(2.0 * M_PI * f.y[i]);
+  sim.initialise();
+  return sim;
+}
+
+// The wave's amplitude, 2 mean(u sin(2 pi y)), over the exact viscous one at t_end.
+double amplitude_over_viscous(Simulation& sim, double t_end) {
+  while (sim.time() < t_end) sim.step();
+  const auto& f = sim.fluid();
+  double a = 0.0;
+  for (std::size_t i = 0; i < f.n_owned; ++i) a += f.vx[i] * std::sin(2.0 * M_PI * f.y[i]);
+  a *= 2.0 / static_cast<double>(f.n_owned);
+  return a / (kA * std::exp(-4.0 * M_PI * M_PI * kNu * sim.time()));
+}
+
+// Measured (21 Dec, 50 particles per wavelength, t = 0.5 s): 0.6508 with the sum, 1.0006 with
+// the difference. The difference's bound is the viscous term's own error, which Taylor-Green
+// puts below 0.5 % at twice this resolution; the sum's lies half way to its measured value.
+TEST(PressureTerm, WeakShearUnderPressureDecaysViscouslyOnlyWithTheDifference) {
+  Simulation sum = shear_wave("sum");
+  Simulation difference = shear_wave("difference");
+  EXPECT_LT(amplitude_over_viscous(sum, 0.5), 0.8);
+  EXPECT_NEAR(amplitude_over_viscous(difference, 0.5), 1.0, 0.01);
 }
 
 }  // namespace
