@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The double Kelvin-Helmholtz shear layer of cases/shear_layer.toml: start, reference, growth.
 
-Usage: scripts/shear_layer.py init CHECKPOINT_H5 [--eps 0.005] [--wave A]
+Usage: scripts/shear_layer.py init CHECKPOINT_H5 [--eps 0.005] [--wave A] [--jitter F]
        scripts/shear_layer.py reference OUT_CSV [--grid 192] [--t-end 2.0]
        scripts/shear_layer.py growth RUN_DIR REFERENCE_CSV [--t-from 0.3 --t-to 1.2]
        scripts/shear_layer.py wave RUN_DIR --amplitude A --nu NU
@@ -21,7 +21,8 @@ of both over the window, and the ratio of the amplitudes at the end of the windo
 `init --wave A` puts a shear wave u = A sin(2 pi y) there instead, and `wave` prints its
 amplitude over the viscous decay exp(-4 pi^2 nu t) frame by frame. A weak wave under a positive
 pressure shows the stiffness that the sum of (7) gives the particles (README, "The sum's
-stiffness").
+stiffness"). `--jitter F` moves every particle off its lattice site by up to F dx in x and in y
+(a fixed random sequence) first, so that the particles are disordered from the start.
 All quantities SI (m, s, m/s); U = 1 m/s, nu from the case file.
 """
 import argparse
@@ -57,7 +58,7 @@ def mode_amplitude(x, v, k=K):
     return 2.0 * abs(np.mean(v * np.exp(-1j * k * x)))
 
 
-def spectral_solution(n, t_end, eps, nu=NU, dt=None, every=0.05, k=K, d=D):
+def spectral_solution(n, t_end, eps, nu=NU, dt=None, every=0.01, k=K, d=D):
     """Times and k-mode amplitudes of the incompressible flow on an n x n Fourier grid."""
     xs = np.arange(n) / n
     X, Y = np.meshgrid(xs, xs, indexing="ij")
@@ -112,6 +113,12 @@ def cmd_init(a):
     with h5py.File(a.checkpoint, "r+") as f:
         # A scene without walls or openings writes no zones: every particle is fluid.
         fluid = f["zone"][:] == 0 if "zone" in f else np.ones(f["x"].shape, bool)
+        if a.jitter > 0:
+            dx = math.sqrt(float(np.mean(f["m"][:] / f["rho"][:])))  # the lattice's spacing
+            rng = np.random.default_rng(1)
+            for key in ("x", "y"):
+                f[key][:] = np.mod(f[key][:] + a.jitter * dx * rng.uniform(-1, 1, f[key].shape),
+                                   1.0)  # the case's periodic unit square
         if a.wave is not None:
             u = a.wave * np.sin(2 * math.pi * f["y"][:][fluid])
             v = 0.0 * u
@@ -122,6 +129,7 @@ def cmd_init(a):
             field[fluid] = val
             f[key][:] = field
     what = f"wave {a.wave:g} m/s" if a.wave is not None else f"layers, eps = {a.eps:g}"
+    what += f", jitter {a.jitter:g} dx" if a.jitter > 0 else ""
     print(f"shear_layer: {fluid.sum()} particles of {a.checkpoint} set: {what}")
     return 0
 
@@ -158,7 +166,9 @@ def cmd_growth(a):
     ts, as_ = read_run(a.run, lambda x, y, u, v: mode_amplitude(x, v))
     ref = np.loadtxt(a.reference_csv, delimiter=",", skiprows=1)
     tr, ar = ref[:, 0], ref[:, 1]
-    sr = growth_rate(tr, ar, a.t_from, a.t_to)
+    # Both fitted at the run's frame times: the rate is not yet constant over the window, so a
+    # fit over other samples would give another mean.
+    sr = growth_rate(ts, np.exp(np.interp(ts, tr, np.log(ar))), a.t_from, a.t_to)
     ss = growth_rate(ts, as_, a.t_from, a.t_to)
     end = np.interp(a.t_to, ts, as_) / np.interp(a.t_to, tr, ar)
     print(f"growth {ss:.4f} 1/s (reference {sr:.4f}, ratio {ss / sr:.3f}); amplitude at "
@@ -199,6 +209,7 @@ def main():
     p.add_argument("checkpoint")
     p.add_argument("--eps", type=float, default=0.005)
     p.add_argument("--wave", type=float, default=None, help="amplitude A of u = A sin(2 pi y)")
+    p.add_argument("--jitter", type=float, default=0.0, help="disorder, in spacings")
     p = sub.add_parser("reference")
     p.add_argument("out_csv")
     p.add_argument("--grid", type=int, default=192)
