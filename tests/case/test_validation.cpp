@@ -112,6 +112,17 @@ TEST(CaseValidation, DeltaPlusDisplacementNeedsABeta) {
   EXPECT_EQ(error_of(base, {"fluid.shifting=\"delta_plus\"", "fluid.shifting_beta=1.0"}), "");
 }
 
+// The difference form contains the tensile control; both at once is refused, not merged.
+TEST(CaseValidation, PressureDifferenceAndTensileControlAreOneOrTheOther) {
+  const auto e =
+      error_of(base, {"fluid.pressure_term=\"difference\"", "fluid.tensile_control=true"});
+  EXPECT_NE(e.find("fluid.tensile_control"), std::string::npos) << e;
+  EXPECT_NE(e.find("drop one of the two keys"), std::string::npos) << e;
+  EXPECT_EQ(error_of(base, {"fluid.pressure_term=\"difference\""}), "");
+  EXPECT_NE(error_of(base, {"fluid.pressure_term=\"diff\""}).find("\"sum\", \"difference\""),
+            std::string::npos);
+}
+
 TEST(CaseValidation, WrongTypeSaysWhatIsExpected) {
   const auto e = error_of(ghostfsi::testing::replace_once(base, "c0 = 10.0", "c0 = \"10 m/s\""));
   EXPECT_NE(e.find("fluid.c0"), std::string::npos) << e;
@@ -255,7 +266,7 @@ TEST(CaseValidation, RepositoryCasesAreValid) {
     EXPECT_NO_THROW(ghostfsi::load_case_file(entry.path().string())) << entry.path();
     ++n;
   }
-  EXPECT_GE(n, 17);  // the cases of issues 2 to 6
+  EXPECT_GE(n, 18);  // the cases of issues 2 to 6 and the shear layers
 }
 
 }  // namespace
