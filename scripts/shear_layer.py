@@ -8,7 +8,7 @@ Usage: scripts/shear_layer.py init CHECKPOINT_H5 [--eps 0.005] [--wave A] [--jit
        scripts/shear_layer.py --self-test
 
 The airfoil's and CFD3's wakes shed less in the SPH than in body-fitted solvers; this measures
-the damping on the simplest flow that has it. Two tanh layers of half-thickness d in the unit
+what the SPH does to the simplest flow with that instability. Two tanh layers of half-thickness d in the unit
 square, u = U [tanh((y - 1/4)/d) - tanh((y - 3/4)/d) - 1], with d = 0.4446 / k at the most
 unstable wavenumber k = 2 pi of the inviscid layer (Michalke 1964), carry a perturbation of
 stream function (eps U / k) cos(k x) [G(y - 1/4) + G(y - 3/4)], G(s) = exp(-s^2 / d^2).
