@@ -47,23 +47,30 @@ double largest_acceleration(const Simulation& sim) {
   return a;
 }
 
+// The uniform pressure |p| of both channels moves no particle of `with` (each pair term is
+// p_j - p_i = 0, with the fluid and with the ghosts alike) but does move those of `without`
+// (the pair sums push or pull the disordered particles about), and the segments take the sum
+// (26) in both.
+void expect_no_pressure_force_but_the_same_wall_load(const Simulation& with,
+                                                     const Simulation& without, double p) {
+  const auto& c = with.scene_case();
+  // What a pressure difference |p| across one spacing would give.
+  const double scale = std::abs(p) / (c.fluid.rho0 * c.fluid.dx);
+  EXPECT_GT(largest_acceleration(without), 1e-2 * scale);
+  EXPECT_LT(largest_acceleration(with), 1e-10 * scale);
+  ASSERT_EQ(with.segment_force_y().size(), without.segment_force_y().size());
+  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
+    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
+}
+
 TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls) {
   const Simulation with = disordered_channel(kP, "fluid.tensile_control=true");
   const Simulation without = disordered_channel(kP, "fluid.tensile_control=false");
+  expect_no_pressure_force_but_the_same_wall_load(with, without, kP);
+  // The plates feel the suction: the lower plate is pulled up by |kP| over its length, within
+  // the ghosts' quadrature (M0 within 2 %, issue 4) and the disorder.
   const auto& c = with.scene_case();
-  // What a pressure difference |kP| across one spacing would give.
-  const double scale = std::abs(kP) / (c.fluid.rho0 * c.fluid.dx);
-  // Without the control the pair sums of the pressure pull the disordered particles about.
-  EXPECT_GT(largest_acceleration(without), 1e-2 * scale);
-  // With it each pair term is p_j - p_i = 0, with the fluid and with the ghosts alike.
-  EXPECT_LT(largest_acceleration(with), 1e-10 * scale);
-  // The segments take the sum (26) either way, and the plates feel the suction: the lower
-  // plate is pulled up by |kP| over its length, within the ghosts' quadrature (M0 within 2 %,
-  // issue 4) and the disorder.
-  ASSERT_EQ(with.segment_force_y().size(), without.segment_force_y().size());
   double lower = 0.0;
-  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
-    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
   for (const auto& seg : with.walls().segments()) {
     if (seg.a.y < 0.5 * (c.domain.y_min + c.domain.y_max))
       lower += with.segment_force_y()[static_cast<std::size_t>(seg.id)];
@@ -75,13 +82,7 @@ TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls
 TEST(PressureTerm, UniformPositivePressurePushesNoParticleWithTheDifference) {
   const Simulation with = disordered_channel(-kP, "fluid.pressure_term=\"difference\"");
   const Simulation without = disordered_channel(-kP, "fluid.pressure_term=\"sum\"");
-  const auto& c = with.scene_case();
-  const double scale = std::abs(kP) / (c.fluid.rho0 * c.fluid.dx);
-  EXPECT_GT(largest_acceleration(without), 1e-2 * scale);
-  EXPECT_LT(largest_acceleration(with), 1e-10 * scale);
-  ASSERT_EQ(with.segment_force_y().size(), without.segment_force_y().size());
-  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
-    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
+  expect_no_pressure_force_but_the_same_wall_load(with, without, -kP);
 }
 
 // Under a uniform positive pressure the sum's pair terms act like a repulsive pair potential,
