@@ -298,7 +298,7 @@ void mirror_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
                                          });
         detail::finish_near_wall_particle<Viscous, Shift>(
             i, cands, acc, in.m[i], pi.rho, sums, Shift ? gin.shift_factor[i] : 0.0, out, tid, ws,
-            model.boundary_tensile_share(pi.p_over_rho2));
+            pi.p_over_rho2 - in.own_share(i, model));
       }
     }
   }

@@ -109,14 +109,18 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   }
   f.tensile_control = t.boolean_or(
       "tensile_control", false, "pressure term (7) as a difference where p < 0 (Sun et al. 2018)");
-  f.pressure_difference =
-      t.choice("pressure_term", "sum", {"sum", "difference"},
-               "pressure term of (7): the paper's sum p_i/rho_i^2 + p_j/rho_j^2, or the "
-               "difference p_j/rho_j^2 - p_i/rho_i^2") == "difference";
+  const std::string pressure_term =
+      t.choice("pressure_term", "sum", {"sum", "difference", "difference_away_from_walls"},
+               "pressure term of (7): the paper's sum p_i/rho_i^2 + p_j/rho_j^2, the "
+               "difference p_j/rho_j^2 - p_i/rho_i^2, or the difference except for particles "
+               "whose support reaches a wall");
+  f.pressure_difference = pressure_term != "sum";
+  f.pressure_sum_at_walls = pressure_term == "difference_away_from_walls";
   if (f.pressure_difference && f.tensile_control) {
     t.fail("tensile_control",
-           "is contained in fluid.pressure_term = \"difference\", which takes p_j - p_i at "
-           "every pressure; drop one of the two keys");
+           fmt::format("is contained in fluid.pressure_term = \"{}\", which takes p_j - p_i at "
+                       "every pressure; drop one of the two keys",
+                       pressure_term));
   }
   // A periodic box must hold a whole number of particle spacings or the lattice will not tile.
   auto check_tiles = [&](double len, const char* axis) {
@@ -450,7 +454,7 @@ Case load_case(const CaseDocument& doc) {
       // Both rewrite the boundary particles' pressure term; together they would count it twice.
       b->fail("ghost_pressure",
               fmt::format("\"{}\" cannot be combined with fluid.tensile_control = true or "
-                          "fluid.pressure_term = \"difference\"; use \"symmetric\" or the "
+                          "a difference form of fluid.pressure_term; use \"symmetric\" or the "
                           "sum of (7)",
                           gp));
     }

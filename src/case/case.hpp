@@ -49,6 +49,10 @@ struct FluidSpec {
   // pressure no force at all. It does not conserve momentum between fluid particles; the
   // segments keep the sum (26). Not the paper's.
   bool pressure_difference = false;
+  // With the difference: a particle whose support reaches a wall segment keeps the sum, so
+  // the wall's particles feel the pressure the segments measure (26) and are held off the
+  // wall by it ("difference_away_from_walls"). Not the paper's.
+  bool pressure_sum_at_walls = false;
   // The displacement (12) takes the velocity of where it lands, v += (grad v) dr
   // (src/sph/shift_correction.hpp). Not the paper's.
   bool shifting_velocity_correction = false;

@@ -16,6 +16,7 @@
 #include "boundary/line_of_sight.hpp"
 #include "boundary/moments.hpp"
 #include "boundary/penetration.hpp"
+#include "boundary/wall_support.hpp"
 #include "case/case_error.hpp"
 #include "ghostfsi/kernels/smoothing_kernel.hpp"
 #include "ghostfsi/kernels/time_step.hpp"
@@ -283,9 +284,19 @@ void Simulation::evaluate_rates(double dt) {
     p_eval_[i] = p;  // the wall passes extrapolate it to their boundary particles
     p_over_rho2_[i] = p * inv_rho_[i] * inv_rho_[i];
   }
-  const sph::PairInputs in{s_.x.data(),     s_.y.data(), vxe_.data(),
-                           vye_.data(),     s_.m.data(), rhoe_.data(),
-                           inv_rho_.data(), vol_.data(), p_over_rho2_.data()};
+  sph::PairInputs in{s_.x.data(),  s_.y.data(),     vxe_.data(), vye_.data(),        s_.m.data(),
+                     rhoe_.data(), inv_rho_.data(), vol_.data(), p_over_rho2_.data()};
+  if (model_.sum_at_walls && has_walls_) {
+    const double R = sph::with_kernel(case_.fluid.kernel, model_.h,
+                                      [](const auto& k) { return k.support_radius(); });
+    boundary::mark_wall_supported(grid_, walls_, s_.x.data(), s_.y.data(), n, R, wall_reach_);
+    own_p_share_.resize(n);
+#pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
+    for (std::size_t i = 0; i < n; ++i) {
+      own_p_share_[i] = wall_reach_[i] != 0 ? p_over_rho2_[i] : -p_over_rho2_[i];
+    }
+    in.own_p_share = own_p_share_.data();
+  }
   sph::PairOutputs out{s_.ax.data(), s_.ay.data(), s_.drho.data(), s_.shift_x.data(),
                        s_.shift_y.data()};
   if (has_walls_) {

@@ -25,7 +25,8 @@ struct FluidModel {
   // Where p_i < 0, (7) takes p_j - p_i: the pair sum of the pressures pulls particles
   // together at negative pressure (the tensile instability); their difference does not.
   bool tensile_control = false;
-  bool pressure_difference = false;        // p_j - p_i at every pressure (FluidSpec)
+  bool pressure_difference = false;  // p_j - p_i at every pressure (FluidSpec)
+  bool sum_at_walls = false;         // with it: the sum where a particle's support reaches a wall
   bool shift_velocity_correction = false;  // v += (grad v) dr with the displacement (12)
 
   // The particle's own share in the pressure factor of (7): P_i, or -P_i under the control
@@ -33,11 +34,6 @@ struct FluidModel {
   [[nodiscard]] double own_pressure_share(double p_over_rho2) const {
     return pressure_difference || (tensile_control && p_over_rho2 < 0.0) ? -p_over_rho2
                                                                          : p_over_rho2;
-  }
-  // What a boundary pass adds times sum_k m_k grad W_ik to turn the sums with its boundary
-  // particles into the differences the control asks for: 2 P_i where it acts, else 0.
-  [[nodiscard]] double boundary_tensile_share(double p_over_rho2) const {
-    return p_over_rho2 - own_pressure_share(p_over_rho2);
   }
 
   [[nodiscard]] bool viscous() const { return nu > 0.0; }
@@ -71,6 +67,7 @@ inline FluidModel make_fluid_model(const FluidSpec& f) {
                                                            : kernels::WendlandC2(m.h).w(f.dx));
   m.tensile_control = f.tensile_control;
   m.pressure_difference = f.pressure_difference;
+  m.sum_at_walls = f.pressure_sum_at_walls;
   m.shift_velocity_correction = f.shifting_velocity_correction && f.shifting_beta > 0.0;
   return m;
 }

@@ -35,6 +35,14 @@ struct PairInputs {
   const double* inv_rho;
   const double* vol;  // m / rho
   const double* p_over_rho2;
+  // If set, each particle's own share in the pressure factor of (7), per particle instead of
+  // the model's one rule: fluid.pressure_term = "difference_away_from_walls" takes the sum for
+  // the particles whose support reaches a wall and the difference for the others.
+  const double* own_p_share = nullptr;
+
+  [[nodiscard]] double own_share(std::uint32_t i, const FluidModel& model) const {
+    return own_p_share != nullptr ? own_p_share[i] : model.own_pressure_share(p_over_rho2[i]);
+  }
 };
 
 struct PairOutputs {
@@ -153,7 +161,7 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
                       const parallel::CellRange* halo, int nh) {
     const double vxi = in.vx[i], vyi = in.vy[i];
     const double p_i = in.p_over_rho2[i];
-    const double Pi = model.own_pressure_share(p_i);
+    const double Pi = in.own_share(i, model);
     const double mi = in.m[i];
     const double rhoi = in.rho[i];
     const double inv_rhoi = in.inv_rho[i];
@@ -175,7 +183,7 @@ void fluid_pass(const Kernel& kernel, const parallel::CellGrid& grid, const Flui
       div += in.vol[j] * dv_g;  // (6)
       FluidShare sj{j, 0.0, 0.0, voli * dv_g, 0.0, 0.0, r};
       double fac_i = kernels::pressure_factor(Pi, p_j);  // (7)
-      double fac_j = kernels::pressure_factor(model.own_pressure_share(p_j), p_i);
+      double fac_j = kernels::pressure_factor(in.own_share(j, model), p_i);
       if constexpr (ArtVisc) {
         const double art = kernels::artificial_viscosity(
             model.alpha, h, model.c, 0.5 * (rhoi + in.rho[j]), dvx * dx + dvy * dy, r2);  // (8)

@@ -1,7 +1,8 @@
 // The tensile instability control (fluid.tensile_control, src/sph/fluid_model.hpp): at a
 // uniform negative pressure the fluid feels no pressure force, however disordered, while the
 // walls still take the pressure (26) as without the control. The difference form
-// (fluid.pressure_term = "difference") does the same at a positive pressure too.
+// (fluid.pressure_term = "difference") does the same at a positive pressure too, and
+// "difference_away_from_walls" does it only where no wall is in a particle's support.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "case/case.hpp"
 #include "integrator/simulation.hpp"
+#include "sph/physics_dispatch.hpp"
 
 namespace {
 
@@ -83,6 +85,46 @@ TEST(PressureTerm, UniformPositivePressurePushesNoParticleWithTheDifference) {
   const Simulation with = disordered_channel(-kP, "fluid.pressure_term=\"difference\"");
   const Simulation without = disordered_channel(-kP, "fluid.pressure_term=\"sum\"");
   expect_no_pressure_force_but_the_same_wall_load(with, without, -kP);
+}
+
+// Where a particle's support reaches a plate, it takes the sum with its fluid neighbours and
+// its ghosts, bit for bit; where it does not, the difference, and no force. The plates' loads
+// are the sum's.
+TEST(PressureTerm, DifferenceAwayFromWallsIsTheSumWhereTheSupportReachesAWall) {
+  const Simulation with =
+      disordered_channel(-kP, "fluid.pressure_term=\"difference_away_from_walls\"");
+  const Simulation without = disordered_channel(-kP, "fluid.pressure_term=\"sum\"");
+  const auto& c = with.scene_case();
+  const double R = ghostfsi::sph::with_kernel(c.fluid.kernel, c.fluid.h(),
+                                              [](const auto& k) { return k.support_radius(); });
+  double lower = -INFINITY, upper = INFINITY;  // the plates' wetted lines
+  const double mid = 0.5 * (c.domain.y_min + c.domain.y_max);
+  for (const auto& seg : with.walls().segments()) {
+    if (seg.a.y < mid)
+      lower = std::max(lower, seg.a.y);
+    else
+      upper = std::min(upper, seg.a.y);
+  }
+  const auto& f = with.fluid();
+  const auto& g = without.fluid();
+  const double scale = -kP / (c.fluid.rho0 * c.fluid.dx);
+  int near = 0, far = 0;
+  for (std::size_t i = 0; i < f.n_owned; ++i) {
+    ASSERT_EQ(f.id[i], g.id[i]);
+    const double d = std::min(f.y[i] - lower, upper - f.y[i]);
+    if (d < R * (1.0 - 1e-9)) {
+      ++near;
+      EXPECT_EQ(f.ax[i], g.ax[i]) << "particle " << f.id[i] << " at " << d / R << " R";
+      EXPECT_EQ(f.ay[i], g.ay[i]) << "particle " << f.id[i] << " at " << d / R << " R";
+    } else if (d > R * (1.0 + 1e-9)) {
+      ++far;
+      EXPECT_LT(std::hypot(f.ax[i], f.ay[i]), 1e-10 * scale) << "particle " << f.id[i];
+    }
+  }
+  EXPECT_GT(near, 0);
+  EXPECT_GT(far, near);
+  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
+    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
 }
 
 // Under a uniform positive pressure the sum's pair terms act like a repulsive pair potential,
