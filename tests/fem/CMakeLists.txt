@@ -40,4 +40,8 @@ if(GHOSTFSI_SYSTEM_PYTHON)
   add_test(NAME shear_layer_self_test
            COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/shear_layer.py --self-test)
   set_tests_properties(shear_layer_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # The airfoil wake mode's windowed amplitude and growth rate on a synthetic growing mode.
+  add_test(NAME naca_mode_self_test
+           COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/naca_mode.py --self-test)
+  set_tests_properties(naca_mode_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 60)
 endif()
