@@ -47,7 +47,8 @@ struct FluidSpec {
   // stiffness of order p: a weak shear stops as if the fluid were an elastic solid
   // (cases/shear_layer.toml, README "The sum's stiffness"). The difference gives a uniform
   // pressure no force at all. It does not conserve momentum between fluid particles; the
-  // segments keep the sum (26). Not the paper's.
+  // segments keep the sum (26). It does not hold a free surface (cases/still_water.toml throws
+  // a particle over the side wall within 0.1 s): it is for confined flows. Not the paper's.
   bool pressure_difference = false;
   // With the difference: a particle whose support reaches a wall segment keeps the sum, so
   // the wall's particles feel the pressure the segments measure (26) and are held off the
