@@ -12,6 +12,11 @@ det(K - w^2 (M_s + M_a)) = 0. This is the frequency the bar would ring at in sti
 oscillates in a flow, whose mean pressure field adds its own stiffness.
 
     /usr/bin/python3 scripts/turek_hron_added_mass.py [--grid 0.002] [--modes 3] [--inlet open]
+        [--sound-speed 25]
+
+With --sound-speed the fluid is compressible: each mode's potential solves the Helmholtz
+equation at the mode's wet frequency (the channel's closed-open quarter-wave resonance is
+c / 4 L_x = 2.5 Hz at the SPH's c0 = 25 m/s, not far above mode 2).
 """
 import argparse
 
@@ -38,7 +43,9 @@ def mode_shape(n, s):
     return phi(s) / phi(LENGTH)
 
 
-def potentials(grid, modes, inlet_open):
+def potentials(grid, modes, inlet_open, k=0.0):
+    """The modes' velocity potentials; with k = omega / c > 0 those of the acoustic (Helmholtz)
+    problem lap phi + k^2 phi = 0 at that frequency, for a fluid of finite sound speed c."""
     nx, ny = int(round(LX / grid)), int(round(LY / grid))
     xc, yc = (np.arange(nx) + 0.5) * grid, (np.arange(ny) + 0.5) * grid
     X, Y = np.meshgrid(xc, yc, indexing="ij")
@@ -71,6 +78,8 @@ def potentials(grid, modes, inlet_open):
                 w = np.where(s > 0.0, mode_shape(m + 1, np.clip(s, 0.0, LENGTH)), 0.0)
                 np.add.at(sources[:, m], c[face], w * dj * grid)
     A = sp.csc_matrix((vals, (rows, cols)), shape=(n, n))
+    if k > 0.0:  # the stencil is grid^2 times the Laplacian
+        A = A + (k * grid) ** 2 * sp.identity(n, format="csc")
     lu = spl.splu(A)
     phis = np.column_stack([lu.solve(-sources[:, m]) for m in range(modes)])
     return phis, sources
@@ -82,10 +91,19 @@ def main():
     ap.add_argument("--modes", type=int, default=3, choices=range(1, 5))
     ap.add_argument("--inlet", choices=("wall", "open"), default="wall",
                     help="the inlet as FSI2's (velocity given: impermeable) or at p = 0")
+    ap.add_argument("--sound-speed", type=float, default=None,
+                    help="m/s: a compressible fluid (the SPH's c0); each wet frequency is then "
+                         "iterated with the added mass at that frequency")
     a = ap.parse_args()
-    phis, sources = potentials(a.grid, a.modes, a.inlet == "open")
-    ma = RHO * phis.T @ sources
-    ma = 0.5 * (ma + ma.T)
+    if a.sound_speed is not None and a.sound_speed <= 0.0:
+        ap.error("--sound-speed must be positive (m/s)")
+
+    def added_mass(k):
+        phis, sources = potentials(a.grid, a.modes, a.inlet == "open", k)
+        ma = RHO * phis.T @ sources
+        return 0.5 * (ma + ma.T)
+
+    ma = added_mass(0.0)
     s = np.linspace(0.0, LENGTH, 20001)
     shapes = np.array([mode_shape(m + 1, s) for m in range(a.modes)])
     ms = RHO_S * H * np.trapz(shapes[:, None, :] * shapes[None, :, :], s, axis=2)
@@ -97,6 +115,19 @@ def main():
     for m in range(a.modes):
         print(f"mode {m + 1}: dry {w_dry[m] / (2 * np.pi):.4f} Hz (Euler-Bernoulli), "
               f"M_a/M_s {ma[m, m] / ms[m, m]:.3f}, wet {np.sqrt(w2[m]) / (2 * np.pi):.4f} Hz")
+    if a.sound_speed is None:
+        return
+    for m in range(a.modes):
+        w = np.sqrt(w2[m])
+        for _ in range(8):  # fixed point: the added mass at the mode's own frequency
+            mac = added_mass(w / a.sound_speed)
+            w_new = np.sqrt(np.sort(sla.eigh(k, ms + mac, eigvals_only=True))[m])
+            done = abs(w_new - w) < 1e-6 * w
+            w = w_new
+            if done:
+                break
+        print(f"mode {m + 1} at c = {a.sound_speed:g} m/s: M_a/M_s {mac[m, m] / ms[m, m]:.3f}, "
+              f"wet {w / (2 * np.pi):.4f} Hz")
 
 
 if __name__ == "__main__":
