@@ -163,10 +163,11 @@ GHOSTFSI_FORCE_INLINE BoundaryAcceleration add_boundary_particle(
 // it produced (acc, per unit mass of i); i gets it, the segment gets -F in thread tid's
 // buffers. Then i's other boundary sums are written.
 // Where i's own share in (7) is -P_i (the tensile control at negative pressure, the difference
-// forms; sph::PairInputs::own_share) i also gets 2 P_i sum_k m_k grad W_ik, which turns its pair
-// sums with the boundary particles into differences as the fluid pass does with its neighbours. The segments do not take it: they
-// take the sum, which is the wall's pressure (26), so the wall still feels the suction, and the
-// fluid's momentum then balances the segment forces only where no particle is below p = 0.
+// forms; sph::PairInputs::own_share) i also gets 2 P_i sum_k m_k grad W_ik, which turns its
+// pair sums with the boundary particles into differences as the fluid pass does with its
+// neighbours. The segments do not take it: they take the sum, which is the wall's pressure
+// (26), so the wall still feels the suction, and the fluid's momentum then balances the
+// segment forces only where every particle with boundary particles takes the sum.
 template <bool Viscous, int Shift>
 GHOSTFSI_FORCE_INLINE void finish_near_wall_particle(
     std::uint32_t i, const kernels::CandidateList& cands, const SegmentAccelerations& acc,

@@ -11,8 +11,8 @@ void mark_wall_supported(const parallel::CellGrid& grid, const WallSegments& wal
   reaches.assign(n, 0);
   const int nx = grid.nx();
   const int ncell = nx * grid.ny();
-#pragma omp parallel for schedule(static, \
-                                  4) if (static_cast <long>(n) > parallel::kMinParallelStream)
+  const auto count = static_cast<long>(n);
+#pragma omp parallel for schedule(static, 4) if (count > parallel::kMinParallelStream)
   for (int c = 0; c < ncell; ++c) {
     if (!walls.near_wall(c) || grid.cell_begin(c) == grid.cell_end(c)) continue;
     kernels::GhostSegment around[WallSegments::kMaxAround];
