@@ -51,10 +51,11 @@ void print_scene(const ghostfsi::Case& c, const ghostfsi::Simulation& sim) {
       f.shifting_beta > 0 ? fmt::format(", displacement (12) beta = {}{}", f.shifting_beta,
                                         f.shifting_velocity_correction ? " with (grad v) dr" : "")
                           : "",
-      f.pressure_sum_at_walls ? ", pressure term as the difference p_j - p_i away from walls"
-      : f.pressure_difference ? ", pressure term as the difference p_j - p_i"
-      : f.tensile_control     ? ", tensile control where p < 0"
-                              : "",
+      fmt::format("{}{}",
+                  f.pressure_difference ? ", pressure term as the difference p_j - p_i"
+                  : f.tensile_control   ? ", tensile control where p < 0"
+                                        : "",
+                  f.pressure_sum_at_walls ? " (the sum where a support reaches a wall)" : ""),
       f.density_filter_every > 0 ? fmt::format("every {} steps", f.density_filter_every)
                                  : std::string("off"));
   if (sim.has_walls()) {

@@ -109,18 +109,23 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   }
   f.tensile_control = t.boolean_or(
       "tensile_control", false, "pressure term (7) as a difference where p < 0 (Sun et al. 2018)");
-  const std::string pressure_term =
-      t.choice("pressure_term", "sum", {"sum", "difference", "difference_away_from_walls"},
-               "pressure term of (7): the paper's sum p_i/rho_i^2 + p_j/rho_j^2, the "
-               "difference p_j/rho_j^2 - p_i/rho_i^2, or the difference except for particles "
-               "whose support reaches a wall");
-  f.pressure_difference = pressure_term != "sum";
-  f.pressure_sum_at_walls = pressure_term == "difference_away_from_walls";
+  f.pressure_difference =
+      t.choice("pressure_term", "sum", {"sum", "difference"},
+               "pressure term of (7): the paper's sum p_i/rho_i^2 + p_j/rho_j^2, or the "
+               "difference p_j/rho_j^2 - p_i/rho_i^2") == "difference";
   if (f.pressure_difference && f.tensile_control) {
     t.fail("tensile_control",
-           fmt::format("is contained in fluid.pressure_term = \"{}\", which takes p_j - p_i at "
-                       "every pressure; drop one of the two keys",
-                       pressure_term));
+           "is contained in fluid.pressure_term = \"difference\", which takes p_j - p_i at "
+           "every pressure; drop one of the two keys");
+  }
+  f.pressure_sum_at_walls = t.boolean_or(
+      "sum_at_walls", false,
+      "the sum of (7) kept for particles whose support reaches a wall, under a difference form");
+  if (f.pressure_sum_at_walls && !f.pressure_difference && !f.tensile_control) {
+    t.fail("sum_at_walls",
+           "keeps the sum of (7) near walls under a difference form, and none is on: set "
+           "fluid.pressure_term = \"difference\" or fluid.tensile_control = true, or drop this "
+           "key");
   }
   // A periodic box must hold a whole number of particle spacings or the lattice will not tile.
   auto check_tiles = [&](double len, const char* axis) {

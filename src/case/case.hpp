@@ -50,9 +50,9 @@ struct FluidSpec {
   // segments keep the sum (26). It does not hold a free surface (cases/still_water.toml throws
   // a particle over the side wall within 0.1 s): it is for confined flows. Not the paper's.
   bool pressure_difference = false;
-  // With the difference: a particle whose support reaches a wall segment keeps the sum, so
-  // the wall's particles feel the pressure the segments measure (26) and are held off the
-  // wall by it ("difference_away_from_walls"). Not the paper's.
+  // fluid.sum_at_walls, with the difference or the tensile control: a particle whose support
+  // reaches a wall segment keeps the sum, so the wall's particles feel the pressure the
+  // segments measure (26) and are held off the wall by it. Not the paper's.
   bool pressure_sum_at_walls = false;
   // The displacement (12) takes the velocity of where it lands, v += (grad v) dr
   // (src/sph/shift_correction.hpp). Not the paper's.

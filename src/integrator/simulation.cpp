@@ -293,7 +293,8 @@ void Simulation::evaluate_rates(double dt) {
     own_p_share_.resize(n);
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
     for (std::size_t i = 0; i < n; ++i) {
-      own_p_share_[i] = wall_reach_[i] != 0 ? p_over_rho2_[i] : -p_over_rho2_[i];
+      own_p_share_[i] =
+          wall_reach_[i] != 0 ? p_over_rho2_[i] : model_.own_pressure_share(p_over_rho2_[i]);
     }
     in.own_p_share = own_p_share_.data();
   }

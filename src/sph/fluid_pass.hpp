@@ -36,8 +36,8 @@ struct PairInputs {
   const double* vol;  // m / rho
   const double* p_over_rho2;
   // If set, each particle's own share in the pressure factor of (7), per particle instead of
-  // the model's one rule: fluid.pressure_term = "difference_away_from_walls" takes the sum for
-  // the particles whose support reaches a wall and the difference for the others.
+  // the model's one rule: fluid.sum_at_walls takes the sum for the particles whose support
+  // reaches a wall and the model's difference form for the others.
   const double* own_p_share = nullptr;
 
   [[nodiscard]] double own_share(std::uint32_t i, const FluidModel& model) const {

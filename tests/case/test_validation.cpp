@@ -119,10 +119,11 @@ TEST(CaseValidation, PressureDifferenceAndTensileControlAreOneOrTheOther) {
   EXPECT_NE(e.find("fluid.tensile_control"), std::string::npos) << e;
   EXPECT_NE(e.find("drop one of the two keys"), std::string::npos) << e;
   EXPECT_EQ(error_of(base, {"fluid.pressure_term=\"difference\""}), "");
-  const auto away = error_of(
-      base, {"fluid.pressure_term=\"difference_away_from_walls\"", "fluid.tensile_control=true"});
-  EXPECT_NE(away.find("difference_away_from_walls"), std::string::npos) << away;
-  EXPECT_EQ(error_of(base, {"fluid.pressure_term=\"difference_away_from_walls\""}), "");
+  const auto alone = error_of(base, {"fluid.sum_at_walls=true"});
+  EXPECT_NE(alone.find("fluid.sum_at_walls"), std::string::npos) << alone;
+  EXPECT_NE(alone.find("fluid.pressure_term = \"difference\""), std::string::npos) << alone;
+  EXPECT_EQ(error_of(base, {"fluid.pressure_term=\"difference\"", "fluid.sum_at_walls=true"}), "");
+  EXPECT_EQ(error_of(base, {"fluid.tensile_control=true", "fluid.sum_at_walls=true"}), "");
   EXPECT_NE(error_of(base, {"fluid.pressure_term=\"diff\""}).find("\"sum\", \"difference\""),
             std::string::npos);
 }

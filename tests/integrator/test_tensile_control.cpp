@@ -2,7 +2,7 @@
 // uniform negative pressure the fluid feels no pressure force, however disordered, while the
 // walls still take the pressure (26) as without the control. The difference form
 // (fluid.pressure_term = "difference") does the same at a positive pressure too, and
-// "difference_away_from_walls" does it only where no wall is in a particle's support.
+// fluid.sum_at_walls = true makes it do so only where no wall is in a particle's support.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,10 +22,11 @@ constexpr double kP = -100.0;  // Pa, everywhere
 
 // The Poiseuille channel at rest, no body force, every particle at p and displaced from
 // its lattice site by up to 0.15 dx (a fixed sequence), so that sum_j m_j grad W_ij is not zero.
-Simulation disordered_channel(double p, const std::string& form) {
-  const auto c = ghostfsi::load_case_file(
-      std::string(GHOSTFSI_SOURCE_DIR) + "/cases/poiseuille.toml",
-      {"fluid.p0=" + std::to_string(p), "fluid.body_force=[0.0, 0.0]", form});
+Simulation disordered_channel(double p, const std::vector<std::string>& form) {
+  std::vector<std::string> sets{"fluid.p0=" + std::to_string(p), "fluid.body_force=[0.0, 0.0]"};
+  sets.insert(sets.end(), form.begin(), form.end());
+  const auto c =
+      ghostfsi::load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/poiseuille.toml", sets);
   Simulation sim(c);
   auto& f = sim.fluid();
   const double dx = c.fluid.dx;
@@ -66,8 +67,8 @@ void expect_no_pressure_force_but_the_same_wall_load(const Simulation& with,
 }
 
 TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls) {
-  const Simulation with = disordered_channel(kP, "fluid.tensile_control=true");
-  const Simulation without = disordered_channel(kP, "fluid.tensile_control=false");
+  const Simulation with = disordered_channel(kP, {"fluid.tensile_control=true"});
+  const Simulation without = disordered_channel(kP, {"fluid.tensile_control=false"});
   expect_no_pressure_force_but_the_same_wall_load(with, without, kP);
   // The plates feel the suction: the lower plate is pulled up by |kP| over its length, within
   // the ghosts' quadrature (M0 within 2 %, issue 4) and the disorder.
@@ -82,8 +83,8 @@ TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls
 }
 
 TEST(PressureTerm, UniformPositivePressurePushesNoParticleWithTheDifference) {
-  const Simulation with = disordered_channel(-kP, "fluid.pressure_term=\"difference\"");
-  const Simulation without = disordered_channel(-kP, "fluid.pressure_term=\"sum\"");
+  const Simulation with = disordered_channel(-kP, {"fluid.pressure_term=\"difference\""});
+  const Simulation without = disordered_channel(-kP, {"fluid.pressure_term=\"sum\""});
   expect_no_pressure_force_but_the_same_wall_load(with, without, -kP);
 }
 
@@ -92,8 +93,8 @@ TEST(PressureTerm, UniformPositivePressurePushesNoParticleWithTheDifference) {
 // are the sum's.
 TEST(PressureTerm, DifferenceAwayFromWallsIsTheSumWhereTheSupportReachesAWall) {
   const Simulation with =
-      disordered_channel(-kP, "fluid.pressure_term=\"difference_away_from_walls\"");
-  const Simulation without = disordered_channel(-kP, "fluid.pressure_term=\"sum\"");
+      disordered_channel(-kP, {"fluid.pressure_term=\"difference\"", "fluid.sum_at_walls=true"});
+  const Simulation without = disordered_channel(-kP, {"fluid.pressure_term=\"sum\""});
   const auto& c = with.scene_case();
   const double R = ghostfsi::sph::with_kernel(c.fluid.kernel, c.fluid.h(),
                                               [](const auto& k) { return k.support_radius(); });
