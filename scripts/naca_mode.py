@@ -4,7 +4,7 @@
 Usage: scripts/naca_mode.py RUN_DIR [RUN_DIR ...] --t-from T --t-to T [--window 30]
        [--frequency 0.0405] [--self-test]
 
-cl = fy / (q c) from probes.csv (q = rho U^2 / 2 with the case's U = 0.15 m/s, c = 2 m) is
+cl, the airfoil's lift coefficient column of probes.csv (the case's [[force]] coefficient), is
 fitted in each window by least squares to a + b t + A sin(2 pi f t) + B cos(2 pi f t), at the
 shedding frequency f (0.0405 Hz: OpenFOAM's limit cycle, St 0.539). The window's amplitude is
 hypot(A, B), its mean cl is a. A straight line through ln(amplitude) over the windows gives the
@@ -20,9 +20,6 @@ try:
 except ImportError as e:
     print(f"naca_mode: {e}; apt-get install python3-numpy", file=sys.stderr)
     sys.exit(77)
-
-RHO, U, CHORD = 1000.0, 0.15, 2.0  # cases/naca_re300_a15.toml
-
 
 def window_fit(t, y, f):
     """Mean and amplitude of the line at f in y(t), the mean and a linear trend fitted with it."""
@@ -55,7 +52,7 @@ def growth_rate(rows):
 
 def read_cl(run):
     a = np.genfromtxt(f"{run}/probes.csv", delimiter=",", names=True)
-    return a["t"], a["airfoilfy"] / (0.5 * RHO * U * U * CHORD)
+    return a["t"], a["airfoilcy"]
 
 
 def self_test():

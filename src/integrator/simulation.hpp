@@ -155,8 +155,7 @@ class Simulation {
   sph::FluidState s_;
   // Per-step scratch in sorted order: evaluation velocity and density, 1/rho, m/rho, p/rho^2.
   std::vector<double> vxe_, vye_, rhoe_, inv_rho_, vol_, p_over_rho2_;
-  // fluid.sum_at_walls: which supports reach a wall, and each
-  // particle's own share in (7) that follows.
+  // fluid.sum_at_walls: which supports reach a wall, and each particle's own share in (7).
   std::vector<std::uint8_t> wall_reach_;
   std::vector<double> own_p_share_;
   // (grad v) dr of the displacement of the evaluation, for its step's last kick.

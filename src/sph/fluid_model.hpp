@@ -26,7 +26,7 @@ struct FluidModel {
   // together at negative pressure (the tensile instability); their difference does not.
   bool tensile_control = false;
   bool pressure_difference = false;  // p_j - p_i at every pressure (FluidSpec)
-  bool sum_at_walls = false;  // with either: the sum where a particle's support reaches a wall
+  bool sum_at_walls = false;  // with a difference form: the sum where a support reaches a wall
   bool shift_velocity_correction = false;  // v += (grad v) dr with the displacement (12)
 
   // The particle's own share in the pressure factor of (7): P_i, or -P_i under the control

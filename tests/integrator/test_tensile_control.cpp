@@ -50,6 +50,13 @@ double largest_acceleration(const Simulation& sim) {
   return a;
 }
 
+// The segments take the sum (26) in both channels: the same loads, bit for bit.
+void expect_the_same_wall_load(const Simulation& with, const Simulation& without) {
+  ASSERT_EQ(with.segment_force_y().size(), without.segment_force_y().size());
+  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
+    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
+}
+
 // The uniform pressure |p| of both channels moves no particle of `with` (each pair term is
 // p_j - p_i = 0, with the fluid and with the ghosts alike) but does move those of `without`
 // (the pair sums push or pull the disordered particles about), and the segments take the sum
@@ -61,9 +68,7 @@ void expect_no_pressure_force_but_the_same_wall_load(const Simulation& with,
   const double scale = std::abs(p) / (c.fluid.rho0 * c.fluid.dx);
   EXPECT_GT(largest_acceleration(without), 1e-2 * scale);
   EXPECT_LT(largest_acceleration(with), 1e-10 * scale);
-  ASSERT_EQ(with.segment_force_y().size(), without.segment_force_y().size());
-  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
-    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
+  expect_the_same_wall_load(with, without);
 }
 
 TEST(TensileControl, UniformNegativePressurePullsNoParticleButStillLoadsTheWalls) {
@@ -124,8 +129,7 @@ TEST(PressureTerm, DifferenceAwayFromWallsIsTheSumWhereTheSupportReachesAWall) {
   }
   EXPECT_GT(near, 0);
   EXPECT_GT(far, near);
-  for (std::size_t s = 0; s < with.segment_force_y().size(); ++s)
-    EXPECT_EQ(with.segment_force_y()[s], without.segment_force_y()[s]) << "segment " << s;
+  expect_the_same_wall_load(with, without);
 }
 
 // Under a uniform positive pressure the sum's pair terms act like a repulsive pair potential,
