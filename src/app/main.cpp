@@ -38,8 +38,7 @@ void print_scene(const ghostfsi::Case& c, const ghostfsi::Simulation& sim) {
              c.domain.x_max, c.domain.y_min, c.domain.y_max, c.domain.periodic_x,
              c.domain.periodic_y);
   fmt::print("particles   {} fluid, dx = {} m, h = {} m (h/dx = {}), kernel {}\n",
-             sim.fluid().size(), f.dx, f.h(), f.h_over_dx,
-             f.kernel == ghostfsi::KernelKind::cubic_spline ? "cubic_spline" : "wendland_c2");
+             sim.fluid().size(), f.dx, f.h(), f.h_over_dx, ghostfsi::sph::kernel_name(f.kernel));
   fmt::print("sound speed c0 = {:.6g} m/s ({})\n", f.c0, f.c0_origin);
   fmt::print("time step   first dt = {:.4g} s, t_end = {} s (about {:.0f} steps)\n", sim.next_dt(),
              c.time.t_end, c.time.t_end / sim.next_dt());

@@ -12,6 +12,7 @@
 #include "geometry/naca.hpp"
 #include "ghostfsi/kernels/time_step.hpp"
 #include "ghostfsi/kernels/wcsph.hpp"
+#include "sph/kernel_dispatch.hpp"
 
 namespace ghostfsi {
 
@@ -76,14 +77,26 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
                              "use a dx of at most a tenth of the smaller side",
                              f.dx, lx, ly));
   }
-  f.h_over_dx = t.number_or("h_over_dx", 1.3, "smoothing length over particle spacing");
-  if (f.h_over_dx < 1.0 || f.h_over_dx > 2.0) {
-    t.fail("h_over_dx",
-           fmt::format("must lie in [1.0, 2.0] (usual: 1.2-1.33), got {}", f.h_over_dx));
-  }
   const std::string kernel =
-      t.choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}, "smoothing kernel");
-  f.kernel = kernel == "cubic_spline" ? KernelKind::cubic_spline : KernelKind::wendland_c2;
+      t.choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2", "quintic_spline"},
+               "smoothing kernel");
+  f.kernel = kernel == "cubic_spline"     ? KernelKind::cubic_spline
+             : kernel == "quintic_spline" ? KernelKind::quintic_spline
+                                          : KernelKind::wendland_c2;
+  f.h_over_dx = t.number_or("h_over_dx", 1.3, "smoothing length over particle spacing");
+  // The support must reach 2-4 particle spacings: fewer neighbours do not make a gradient, more
+  // only cost. That is h/dx in [1, 2] for the kernels of support 2h, [2/3, 4/3] for the quintic.
+  const double support_over_h = sph::support_radius(f.kernel, 1.0);
+  if (f.h_over_dx * support_over_h < 2.0 - 1e-12 || f.h_over_dx * support_over_h > 4.0 + 1e-12) {
+    const char* usual = f.kernel == KernelKind::quintic_spline ? "0.86-0.93 or 1.2-1.3"
+                        : f.kernel == KernelKind::wendland_c2  ? "1.98-2.0"
+                                                               : "1.2-1.33";
+    t.fail("h_over_dx",
+           fmt::format("must lie in [{:.4g}, {:.4g}] with kernel = \"{}\" (its support {}h must "
+                       "cover 2-4 dx; usual: {}), got {}",
+                       2.0 / support_over_h, 4.0 / support_over_h, kernel, support_over_h, usual,
+                       f.h_over_dx));
+  }
   const auto every =
       t.integer_or("density_filter_every", 0, "steps between density corrections (14)");
   if (every < 0) t.fail("density_filter_every", "must be 0 (never) or a positive number of steps");
@@ -286,7 +299,7 @@ void parse_open_boundaries(const Table& root, Case& c) {
     (in ? *in : *out).fail("x", "an open boundary needs a [fluid]");
   }
   const double dx = c.fluid.dx;
-  const double support = 2.0 * c.fluid.h();
+  const double support = sph::support_radius(c.fluid.kernel, c.fluid.h());
   auto common = [&](const Table& t, double& x, double& y0, double& y1, int& layers) {
     x = t.number("x", "x of the boundary plane, m");
     y0 = t.number("y_min", "lower end of the opening, m");
@@ -301,7 +314,7 @@ void parse_open_boundaries(const Table& root, Case& c) {
     if (static_cast<double>(n) * dx < support - 1e-12 * dx) {
       t.fail("layers",
              fmt::format("{} columns of dx = {} m are thinner than the kernel support "
-                         "2h = {} m; use at least {}",
+                         "{} m; use at least {}",
                          n, dx, support, static_cast<int>(std::ceil(support / dx - 1e-9))));
     }
     layers = static_cast<int>(n);

@@ -15,7 +15,7 @@ namespace ghostfsi {
 
 class CaseDocument;
 
-enum class KernelKind { cubic_spline, wendland_c2 };
+enum class KernelKind { cubic_spline, wendland_c2, quintic_spline };
 
 struct DomainSpec {
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;  // m

@@ -84,7 +84,7 @@ void FluidDecomposition::initialise(sph::FluidState& s) {
       if (cuts_[r + 1] - cuts_[r] >= support_) continue;
       throw std::invalid_argument(fmt::format(
           "{} ranks cut the fluid into slabs along x as narrow as {:.4g} m (rank {}: {:.6g} to "
-          "{:.6g} m), less than the kernel support 2h = {:.4g} m; run on fewer ranks",
+          "{:.6g} m), less than the kernel support {:.4g} m; run on fewer ranks",
           p, cuts_[r + 1] - cuts_[r], r, cuts_[r], cuts_[r + 1], support_));
     }
   }

@@ -77,7 +77,7 @@ void correct_density(KernelKind kind, const parallel::CellGrid& grid, double h, 
     });
   };
   if (walls != nullptr) {
-    with(boundary::WallSight{walls, &grid, kernels::kMaxSupportOverH * h});
+    with(boundary::WallSight{walls, &grid, support_radius(kind, h)});
   } else {
     with(sph::NoSight{});
   }

@@ -3,6 +3,7 @@
 
 #include "case/case.hpp"
 #include "ghostfsi/kernels/smoothing_kernel.hpp"
+#include "sph/kernel_dispatch.hpp"
 
 namespace ghostfsi::sph {
 
@@ -63,8 +64,7 @@ inline FluidModel make_fluid_model(const FluidSpec& f) {
   m.gy = f.body_force[1];
   m.beta = f.shifting_beta;
   m.delta_plus = f.shifting_delta_plus;
-  m.inv_w_dx = 1.0 / (f.kernel == KernelKind::cubic_spline ? kernels::CubicSpline(m.h).w(f.dx)
-                                                           : kernels::WendlandC2(m.h).w(f.dx));
+  m.inv_w_dx = 1.0 / with_kernel(f.kernel, m.h, [&](const auto& k) { return k.w(f.dx); });
   m.tensile_control = f.tensile_control;
   m.pressure_difference = f.pressure_difference;
   m.sum_at_walls = f.pressure_sum_at_walls;

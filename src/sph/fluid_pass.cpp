@@ -22,7 +22,7 @@ void compute_fluid_rates(KernelKind kind, const parallel::CellGrid& grid, const 
                          FluidPassScratch& scratch, const boundary::WallSegments* walls) {
   if (walls != nullptr) {
     run_fluid_pass(kind, grid, model, in, out, shift_scale, scratch,
-                   boundary::WallSight{walls, &grid, kernels::kMaxSupportOverH * model.h});
+                   boundary::WallSight{walls, &grid, support_radius(kind, model.h)});
   } else {
     run_fluid_pass(kind, grid, model, in, out, shift_scale, scratch, NoSight{});
   }

@@ -5,17 +5,10 @@
 #include <type_traits>
 
 #include "case/case.hpp"
-#include "ghostfsi/kernels/smoothing_kernel.hpp"
 #include "sph/fluid_model.hpp"
+#include "sph/kernel_dispatch.hpp"
 
 namespace ghostfsi::sph {
-
-// Calls f(kernel) with the scene's smoothing kernel as its concrete type.
-template <class F>
-decltype(auto) with_kernel(KernelKind kind, double h, F&& f) {
-  if (kind == KernelKind::cubic_spline) return f(kernels::CubicSpline(h));
-  return f(kernels::WendlandC2(h));
-}
 
 // Calls f(kernel, Viscous, ArtVisc, Shift) with the switches as std::bool_constant and the
 // displacement's kind (fluid_model.hpp) as std::integral_constant<int>.

@@ -12,7 +12,7 @@ void compute_shift_velocity_correction(KernelKind kind, double h, const parallel
   with_kernel(kind, h, [&](const auto& k) {
     if (walls != nullptr) {
       shift_velocity_correction(k, grid, in, shift_x, shift_y, out,
-                                boundary::WallSight{walls, &grid, kernels::kMaxSupportOverH * h});
+                                boundary::WallSight{walls, &grid, support_radius(kind, h)});
     } else {
       shift_velocity_correction(k, grid, in, shift_x, shift_y, out, NoSight{});
     }

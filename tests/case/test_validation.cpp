@@ -178,6 +178,18 @@ TEST(CaseValidation, ChoiceListsTheAllowedValues) {
   EXPECT_NE(e.find("\"cubic_spline\", \"wendland_c2\""), std::string::npos) << e;
 }
 
+// h/dx is checked on the support it gives: 2h must cover 2-4 dx for the cubic spline, 3h for
+// the quintic, so the quintic's 0.9 is allowed and the cubic's is not.
+TEST(CaseValidation, SmoothingLengthRangeFollowsTheKernelsSupport) {
+  EXPECT_EQ(error_of(base, {"fluid.kernel=\"quintic_spline\"", "fluid.h_over_dx=0.9"}), "");
+  const auto cubic = error_of(base, {"fluid.h_over_dx=0.9"});
+  EXPECT_NE(cubic.find("fluid.h_over_dx"), std::string::npos) << cubic;
+  EXPECT_NE(cubic.find("[1, 2]"), std::string::npos) << cubic;
+  const auto quintic = error_of(base, {"fluid.kernel=\"quintic_spline\"", "fluid.h_over_dx=1.5"});
+  EXPECT_NE(quintic.find("[0.6667, 1.333]"), std::string::npos) << quintic;
+  EXPECT_NE(quintic.find("quintic_spline"), std::string::npos) << quintic;
+}
+
 TEST(CaseValidation, OverridesApplyAndAreNamedInErrors) {
   EXPECT_EQ(error_of(base, {"fluid.dx=0.1", "time.t_end=0.5"}), "");
   const auto c =

@@ -5,7 +5,7 @@
 // pressure at h/dx = 1.25 (a transverse mode near k = (0.77, 0.77) pi/dx grows) and can at
 // h/dx = 1.2-1.22. These tests check that the momentum equation (7) does what the theory says:
 // a mode seeded at k = (0.75, 0.75) pi/dx grows at its rate at 1.25 and oscillates at its
-// frequency at 1.21.
+// frequency at 1.21, and so it does with the quintic spline at 0.9.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,12 +26,12 @@ constexpr double kPOverRho = 4.0;  // m^2/s^2: p0 = 4 Pa at rho0 = 1 kg/m^3
 // The amplitude of the transverse mode u = A e cos(k.x0), e = (1, -1)/sqrt(2), over time.
 class LatticeMode {
  public:
-  explicit LatticeMode(double h_over_dx)
+  explicit LatticeMode(double h_over_dx, const char* kernel = "cubic_spline")
       : sim_(ghostfsi::testing::taylor_green_case(
             {fmt::format("fluid.dx={:.17g}", kDx), fmt::format("fluid.h_over_dx={}", h_over_dx),
-             "fluid.nu=1e-9", "fluid.alpha_pi=0", "fluid.density_filter_every=0",
-             "fluid.shifting_beta=0", "fluid.rho0=1.0", "fluid.c0=10.0",
-             fmt::format("fluid.p0={}", kPOverRho), "time.t_end=100"})) {
+             fmt::format("fluid.kernel=\"{}\"", kernel), "fluid.nu=1e-9", "fluid.alpha_pi=0",
+             "fluid.density_filter_every=0", "fluid.shifting_beta=0", "fluid.rho0=1.0",
+             "fluid.c0=10.0", fmt::format("fluid.p0={}", kPOverRho), "time.t_end=100"})) {
     sim_.initialise();
     auto& f = sim_.fluid();
     for (std::size_t i = 0; i < f.size(); ++i) {
@@ -91,6 +91,23 @@ TEST(LatticeStability, SquareLatticeUnderPressureOscillatesAtHOverDx121) {
   }
   const double t = mode.sim().time();
   EXPECT_LT(largest, 1.02);  // A = A0 cos(omega t): it never grows
+  EXPECT_NEAR(mode.amplitude(), std::cos(omega * t), 0.02) << "at " << t;
+}
+
+// The quintic spline at h/dx = 0.9 holds the same mode with a stiffness 25 times the cubic's at
+// 1.21 (`benchmarks/lattice_stability --kernel quintic_spline --h-over-dx 0.9 --k "0.75 0.75"
+// --p-over-rho 4 --dx 0.041666666666666664`), and its M1'_xx is 0.9999 where the cubic's is
+// 0.9927: the kernel that has both. The tolerance is the 1.21 test's; (omega dt)^2 = 1.2e-3.
+TEST(LatticeStability, QuinticLatticeUnderPressureOscillatesAtHOverDx09) {
+  const double omega = 37.6389;  // 1/s
+  LatticeMode mode(0.9, "quintic_spline");
+  double largest = 0.0;
+  while (mode.sim().time() < 0.5) {
+    mode.sim().step();
+    largest = std::max(largest, std::abs(mode.amplitude()));
+  }
+  const double t = mode.sim().time();
+  EXPECT_LT(largest, 1.02);
   EXPECT_NEAR(mode.amplitude(), std::cos(omega * t), 0.02) << "at " << t;
 }
 

@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "ghostfsi/kernels/smoothing_kernel.hpp"
 
 namespace {
 
 using ghostfsi::kernels::CubicSpline;
+using ghostfsi::kernels::QuinticSpline;
 using ghostfsi::kernels::WendlandC2;
 
 // Integral of W over the plane by the midpoint rule in r (exact in angle by symmetry).
@@ -26,14 +28,20 @@ double integral(const K& k) {
 
 template <class K>
 void expect_gradient_matches_w(const K& k) {
-  for (double q = 0.05; q < 2.0; q += 0.05) {
+  const double q_max = std::decay_t<decltype(k)>::support_over_h;
+  for (double q = 0.05; q < q_max; q += 0.05) {
     const double r = q * k.h;
     const double eps = 1e-6 * k.h;
     const double dwdr = (k.w(r + eps) - k.w(r - eps)) / (2.0 * eps);
     EXPECT_NEAR(k.f(r) * r, dwdr, 1e-6 * std::abs(k.w(0.0) / k.h)) << "q = " << q;
   }
-  EXPECT_EQ(k.w(2.0 * k.h), 0.0);
-  EXPECT_EQ(k.f(2.0 * k.h), 0.0);
+  EXPECT_EQ(k.w(k.support_radius()), 0.0);
+  EXPECT_EQ(k.f(k.support_radius()), 0.0);
+  // f(r, 1/r) is the pair loop's form of the same F.
+  for (double q = 0.05; q < q_max; q += 0.05) {
+    const double r = q * k.h;
+    EXPECT_NEAR(k.f(r, 1.0 / r), k.f(r), 1e-12 * std::abs(k.f(0.0))) << "q = " << q;
+  }
 }
 
 // Moments (15)-(16) at a lattice site, V_j = dx^2; M1' uses x_j - x_i so that it tends to +I.
@@ -72,6 +80,22 @@ TEST(Kernels, CubicSplineIntegratesToOne) {
 }
 TEST(Kernels, WendlandIntegratesToOne) {
   EXPECT_NEAR(integral(WendlandC2(0.7)), 1.0, 1e-8);
+}
+TEST(Kernels, QuinticSplineIntegratesToOne) {
+  EXPECT_NEAR(integral(QuinticSpline(0.013)), 1.0, 1e-8);
+}
+TEST(Kernels, QuinticSplineGradientIsDerivative) {
+  expect_gradient_matches_w(QuinticSpline(0.02));
+}
+// The inner branch of F is the polynomial 24 - 24 q^2 + 10 q^3, not dW/dq / q: at q -> 0 it must
+// meet the second derivative of W, -120 w_norm / h^2 (W = w_norm (66 - 60 q^2 + ...)).
+TEST(Kernels, QuinticSplineGradientIsRegularAtTheOrigin) {
+  const QuinticSpline k(0.5);
+  EXPECT_NEAR(k.w(0.0), 66.0 * k.w_norm, 1e-12 * k.w_norm);
+  EXPECT_NEAR(k.f(0.0), -120.0 * k.f_norm, 1e-12 * k.f_norm);
+  const double eps = 1e-4 * k.h;
+  const double d2w = (k.w(eps) - 2.0 * k.w(0.0) + k.w(-eps)) / (eps * eps);  // W is even
+  EXPECT_NEAR(k.f(0.0), d2w, 1e-5 * std::abs(d2w));
 }
 TEST(Kernels, CubicSplineGradientIsDerivative) {
   expect_gradient_matches_w(CubicSpline(0.02));
@@ -124,6 +148,24 @@ double continuous_gradient_moment(const K& k) {
 TEST(Kernels, ContinuousGradientMomentIsIdentity) {
   EXPECT_NEAR(continuous_gradient_moment(CubicSpline(0.013)), 1.0, 1e-8);
   EXPECT_NEAR(continuous_gradient_moment(WendlandC2(0.013)), 1.0, 1e-8);
+  EXPECT_NEAR(continuous_gradient_moment(QuinticSpline(0.013)), 1.0, 1e-8);
+}
+
+// Why the quintic is here: on the square lattice at h/dx = 0.9 and 1.25 its M1'_xx is within
+// 2e-4 of 1, where the cubic spline's is 1.3 % off at 1.3 (the test above) and 0.7 % at 1.21,
+// the only h/dx at which the cubic's lattice is stable (benchmarks/lattice_stability).
+TEST(Kernels, QuinticLatticeGradientIsExactWhereItsLatticeIsStable) {
+  const double dx = 0.01;
+  for (double hdx : {0.9, 1.25}) {
+    const Moments m = lattice_moments(QuinticSpline(hdx * dx), dx, 0.0, 0.0);
+    EXPECT_NEAR(m.m0, 1.0, 1e-3) << hdx;
+    EXPECT_NEAR(m.d1xx, 1.0, 2e-4) << hdx;
+    EXPECT_NEAR(m.d1yy, 1.0, 2e-4) << hdx;
+    EXPECT_NEAR(m.d1xy, 0.0, 1e-12) << hdx;
+    EXPECT_NEAR(ghostfsi::kernels::lattice_gradient_moment(QuinticSpline(hdx * dx), dx), m.d1xx,
+                1e-12)
+        << hdx;
+  }
 }
 
 }  // namespace

@@ -94,10 +94,52 @@ struct WendlandC2 {
   [[nodiscard]] double f(double r, double /*inv_r*/) const { return f(r); }
 };
 
-// The widest support of the kernels above, for what must hold for whichever is chosen.
-inline constexpr double kMaxSupportOverH = CubicSpline::support_over_h > WendlandC2::support_over_h
-                                               ? CubicSpline::support_over_h
-                                               : WendlandC2::support_over_h;
+// Quintic B-spline (Morris, Fox & Zhu 1997) in 2-D, normalisation 7/(478 pi h^2), support 3h.
+// Why a third kernel: its square lattice holds a positive pressure (no negative stiffness in the
+// Brillouin zone, benchmarks/lattice_stability) at h/dx = 0.86-0.93 and 1.20-1.30 while its
+// gradient of a linear field is exact to 1e-4 there (M1'_xx = 0.9999 at 0.9, 1.0000 at 1.25); the
+// cubic spline has both only nowhere (README, "Walls").
+struct QuinticSpline {
+  static constexpr double support_over_h = 3.0;
+  static constexpr const char* name = "quintic_spline";
+
+  double h;
+  double inv_h;
+  double w_norm;  // 7 / (478 pi h^2)
+  double f_norm;  // w_norm / h^2
+
+  explicit QuinticSpline(double smoothing_length)
+      : h(smoothing_length),
+        inv_h(1.0 / smoothing_length),
+        w_norm(7.0 / (478.0 * pi * smoothing_length * smoothing_length)),
+        f_norm(w_norm / (smoothing_length * smoothing_length)) {}
+
+  [[nodiscard]] double support_radius() const { return support_over_h * h; }
+
+  [[nodiscard]] double w(double r) const {
+    const double q = r * inv_h;
+    if (q >= 3.0) return 0.0;
+    const double a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
+    const double a5 = a * a * a * a * a;
+    if (q >= 2.0) return w_norm * a5;
+    const double b5 = b * b * b * b * b;
+    if (q >= 1.0) return w_norm * (a5 - 6.0 * b5);
+    return w_norm * (a5 - 6.0 * b5 + 15.0 * c * c * c * c * c);
+  }
+
+  // dW/dq = -5 w_norm [(3-q)^4 - 6 (2-q)^4 + 15 (1-q)^4]; for q < 1 that bracket is
+  // 24 q - 24 q^3 + 10 q^4, so F = dW/dq / (q h^2) has no 0/0 at r = 0.
+  [[nodiscard]] double f(double r) const {
+    const double q = r * inv_h;
+    if (q >= 3.0) return 0.0;
+    if (q < 1.0) return -5.0 * f_norm * (24.0 - 24.0 * q * q + 10.0 * q * q * q);
+    const double a = 3.0 - q, b = 2.0 - q;
+    const double a4 = a * a * a * a;
+    const double bracket = q >= 2.0 ? a4 : a4 - 6.0 * b * b * b * b;
+    return -5.0 * f_norm * bracket / q;
+  }
+  [[nodiscard]] double f(double r, double /*inv_r*/) const { return f(r); }
+};
 
 // M1'_xx of the square lattice of spacing dx: the SPH gradient sum_j V_j (f_j - f_i) grad W_ij
 // of f = x at a lattice point, 1 where the lattice sum is exact. A hydrostatic column on the
