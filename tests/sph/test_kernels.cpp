@@ -28,8 +28,10 @@ double integral(const K& k) {
 
 template <class K>
 void expect_gradient_matches_w(const K& k) {
-  const double q_max = std::decay_t<decltype(k)>::support_over_h;
-  for (double q = 0.05; q < q_max; q += 0.05) {
+  // q = 0.05, 0.10, ... short of the support's edge.
+  const int n = static_cast<int>(std::round(std::decay_t<decltype(k)>::support_over_h / 0.05));
+  for (int s = 1; s < n; ++s) {
+    const double q = 0.05 * s;
     const double r = q * k.h;
     const double eps = 1e-6 * k.h;
     const double dwdr = (k.w(r + eps) - k.w(r - eps)) / (2.0 * eps);
@@ -38,7 +40,8 @@ void expect_gradient_matches_w(const K& k) {
   EXPECT_EQ(k.w(k.support_radius()), 0.0);
   EXPECT_EQ(k.f(k.support_radius()), 0.0);
   // f(r, 1/r) is the pair loop's form of the same F.
-  for (double q = 0.05; q < q_max; q += 0.05) {
+  for (int s = 1; s < n; ++s) {
+    const double q = 0.05 * s;
     const double r = q * k.h;
     EXPECT_NEAR(k.f(r, 1.0 / r), k.f(r), 1e-12 * std::abs(k.f(0.0))) << "q = " << q;
   }
