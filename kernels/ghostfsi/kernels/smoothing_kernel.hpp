@@ -8,21 +8,28 @@ namespace ghostfsi::kernels {
 
 inline constexpr double pi = 3.14159265358979323846;
 
+// What every kernel below holds: h, 1/h, W's normalisation num / (den pi h^2) and F's, w_norm / h^2
+// (F carries 1/(r h), q = r/h). The normalisation is evaluated in that order, so that each
+// kernel keeps the bits it had when it computed it itself.
+struct KernelScale {
+  double h;
+  double inv_h;
+  double w_norm;
+  double f_norm;
+
+  KernelScale(double smoothing_length, double num, double den)
+      : h(smoothing_length),
+        inv_h(1.0 / smoothing_length),
+        w_norm(num / (den * pi * smoothing_length * smoothing_length)),
+        f_norm(w_norm / (smoothing_length * smoothing_length)) {}
+};
+
 // Cubic B-spline of Monaghan & Lattanzio (1985), 2-D normalisation 10/(7 pi h^2), support 2h.
-struct CubicSpline {
+struct CubicSpline : KernelScale {
   static constexpr double support_over_h = 2.0;
   static constexpr const char* name = "cubic_spline";
 
-  double h;
-  double inv_h;
-  double w_norm;  // 10 / (7 pi h^2)
-  double f_norm;  // w_norm / h^2: F carries 1/(r h), q = r/h
-
-  explicit CubicSpline(double smoothing_length)
-      : h(smoothing_length),
-        inv_h(1.0 / smoothing_length),
-        w_norm(10.0 / (7.0 * pi * smoothing_length * smoothing_length)),
-        f_norm(w_norm / (smoothing_length * smoothing_length)) {}
+  explicit CubicSpline(double smoothing_length) : KernelScale(smoothing_length, 10.0, 7.0) {}
 
   [[nodiscard]] double support_radius() const { return support_over_h * h; }
 
@@ -59,20 +66,11 @@ struct CubicSpline {
 };
 
 // Wendland C2 (Wendland 1995) in 2-D, normalisation 7/(4 pi h^2), support 2h.
-struct WendlandC2 {
+struct WendlandC2 : KernelScale {
   static constexpr double support_over_h = 2.0;
   static constexpr const char* name = "wendland_c2";
 
-  double h;
-  double inv_h;
-  double w_norm;
-  double f_norm;
-
-  explicit WendlandC2(double smoothing_length)
-      : h(smoothing_length),
-        inv_h(1.0 / smoothing_length),
-        w_norm(7.0 / (4.0 * pi * smoothing_length * smoothing_length)),
-        f_norm(w_norm / (smoothing_length * smoothing_length)) {}
+  explicit WendlandC2(double smoothing_length) : KernelScale(smoothing_length, 7.0, 4.0) {}
 
   [[nodiscard]] double support_radius() const { return support_over_h * h; }
 
@@ -98,21 +96,12 @@ struct WendlandC2 {
 // Why a third kernel: its square lattice holds a positive pressure (no negative stiffness in the
 // Brillouin zone, benchmarks/lattice_stability) at h/dx = 0.86-0.93 and 1.20-1.30 while its
 // gradient of a linear field is exact to 1e-4 there (M1'_xx = 0.9999 at 0.9, 1.0000 at 1.25); the
-// cubic spline has both only nowhere (README, "Walls").
-struct QuinticSpline {
+// cubic spline has both nowhere (README, "Walls").
+struct QuinticSpline : KernelScale {
   static constexpr double support_over_h = 3.0;
   static constexpr const char* name = "quintic_spline";
 
-  double h;
-  double inv_h;
-  double w_norm;  // 7 / (478 pi h^2)
-  double f_norm;  // w_norm / h^2
-
-  explicit QuinticSpline(double smoothing_length)
-      : h(smoothing_length),
-        inv_h(1.0 / smoothing_length),
-        w_norm(7.0 / (478.0 * pi * smoothing_length * smoothing_length)),
-        f_norm(w_norm / (smoothing_length * smoothing_length)) {}
+  explicit QuinticSpline(double smoothing_length) : KernelScale(smoothing_length, 7.0, 478.0) {}
 
   [[nodiscard]] double support_radius() const { return support_over_h * h; }
 
