@@ -198,9 +198,8 @@ void Simulation::setup_walls() {
 void Simulation::check_wall_density() const {
   if (walls_.max_segments_around() <= boundary::WallSight::kCapacity) return;
   throw CaseError(fmt::format(
-      "{}: up to {} wall segments lie within 3 x 3 cells of the support {:.4g} m, more than the {} "
-      "the "
-      "line-of-sight test holds; use wall elements no shorter than about dx / 2 = {:.4g} m",
+      "{}: up to {} wall segments lie within 3 x 3 cells of the support {:.4g} m, more than the "
+      "{} the line-of-sight test holds; use wall elements no shorter than about dx / 2 = {:.4g} m",
       case_.file, walls_.max_segments_around(), sph::support_radius(case_.fluid.kernel, model_.h),
       boundary::WallSight::kCapacity, 0.5 * case_.fluid.dx));
 }
