@@ -16,6 +16,10 @@
 
 namespace ghostfsi {
 
+double FluidSpec::support_radius() const {
+  return sph::support_radius(kernel, h());
+}
+
 namespace {
 
 constexpr double deg = M_PI / 180.0;
@@ -299,7 +303,7 @@ void parse_open_boundaries(const Table& root, Case& c) {
     (in ? *in : *out).fail("x", "an open boundary needs a [fluid]");
   }
   const double dx = c.fluid.dx;
-  const double support = sph::support_radius(c.fluid.kernel, c.fluid.h());
+  const double support = c.fluid.support_radius();
   auto common = [&](const Table& t, double& x, double& y0, double& y1, int& layers) {
     x = t.number("x", "x of the boundary plane, m");
     y0 = t.number("y_min", "lower end of the opening, m");

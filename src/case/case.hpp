@@ -59,6 +59,8 @@ struct FluidSpec {
   bool shifting_velocity_correction = false;
 
   [[nodiscard]] double h() const { return h_over_dx * dx; }
+  // m: the chosen kernel's support, 2h (cubic spline, Wendland C2) or 3h (quintic spline).
+  [[nodiscard]] double support_radius() const;
 };
 
 struct TimeSpec {

@@ -45,7 +45,7 @@ parallel::GridSpec grid_spec_for(const Case& c) {
   g.x_max = c.domain.x_max;
   g.y_min = c.domain.y_min;
   g.y_max = c.domain.y_max;
-  g.min_cell = sph::support_radius(c.fluid.kernel, c.fluid.h());
+  g.min_cell = c.fluid.support_radius();
   g.periodic_x = c.domain.periodic_x;
   g.periodic_y = c.domain.periodic_y;
   return g;
@@ -80,15 +80,13 @@ Simulation::Simulation(Case c, const parallel::Communicator& comm)
   try {
     grid_ = parallel::CellGrid(grid_spec_for(case_));
   } catch (const std::invalid_argument& e) {
-    throw CaseError(
-        fmt::format("{}: [domain] is too small for the kernel support {} m: {}", case_.file,
-                    sph::support_radius(case_.fluid.kernel, case_.fluid.h()), e.what()));
+    throw CaseError(fmt::format("{}: [domain] is too small for the kernel support {} m: {}",
+                                case_.file, case_.fluid.support_radius(), e.what()));
   }
   s_ = sph::make_initial_state(case_);
   if (comm.size() > 1) {
-    decomp_ =
-        FluidDecomposition(comm, case_.domain.x_min, case_.domain.x_max, case_.domain.periodic_x,
-                           sph::support_radius(case_.fluid.kernel, case_.fluid.h()));
+    decomp_ = FluidDecomposition(comm, case_.domain.x_min, case_.domain.x_max,
+                                 case_.domain.periodic_x, case_.fluid.support_radius());
     try {
       decomp_.initialise(s_);
     } catch (const std::invalid_argument& e) {
@@ -121,7 +119,7 @@ void Simulation::check_supported_across_ranks() const {
 // An opening's buffer, its plane and the particles it spawns stay on one rank, so the new
 // particles' ids come from one counter, kept the same on every rank by a max after each step.
 void Simulation::check_open_boundaries_on_one_rank() {
-  const double R = sph::support_radius(case_.fluid.kernel, model_.h);
+  const double R = case_.fluid.support_radius();
   auto check = [&](const char* key, double from, double to) {
     if (decomp_.same_slab(from, to)) return;
     throw CaseError(fmt::format(
@@ -185,7 +183,7 @@ void Simulation::setup_walls() {
   ghost_settings_.wall_acceleration = case_.boundary.wall_acceleration;
   structure_->set_acceleration_average(case_.boundary.wall_acceleration_steps);
   ghost_settings_.dx = case_.fluid.dx;
-  const double R = sph::support_radius(case_.fluid.kernel, model_.h);
+  const double R = case_.fluid.support_radius();
   const double a_cr =
       kernels::critical_area(case_.fluid.dx * case_.fluid.dx, ghost_settings_.area_ratio);
   // The mirror pass streams its particles and needs no ghost list.
@@ -200,7 +198,7 @@ void Simulation::check_wall_density() const {
   throw CaseError(fmt::format(
       "{}: up to {} wall segments lie within 3 x 3 cells of the support {:.4g} m, more than the "
       "{} the line-of-sight test holds; use wall elements no shorter than about dx / 2 = {:.4g} m",
-      case_.file, walls_.max_segments_around(), sph::support_radius(case_.fluid.kernel, model_.h),
+      case_.file, walls_.max_segments_around(), case_.fluid.support_radius(),
       boundary::WallSight::kCapacity, 0.5 * case_.fluid.dx));
 }
 
@@ -288,7 +286,7 @@ void Simulation::evaluate_rates(double dt) {
   sph::PairInputs in{s_.x.data(),  s_.y.data(),     vxe_.data(), vye_.data(),        s_.m.data(),
                      rhoe_.data(), inv_rho_.data(), vol_.data(), p_over_rho2_.data()};
   if (model_.sum_at_walls && has_walls_) {
-    const double R = sph::support_radius(case_.fluid.kernel, model_.h);
+    const double R = case_.fluid.support_radius();
     boundary::mark_wall_supported(grid_, walls_, s_.x.data(), s_.y.data(), n, R, wall_reach_);
     own_p_share_.resize(n);
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel::kMinParallelStream)
@@ -830,7 +828,7 @@ double Simulation::zeroth_moment(std::uint32_t i) const {
 double Simulation::m0_max_error_across_ranks() const {
   const auto& a = *case_.still_water;
   const double H = a.free_surface_y;
-  const double support = sph::support_radius(case_.fluid.kernel, model_.h);
+  const double support = case_.fluid.support_radius();
   std::vector<double> mine;  // x, y, own term + ghosts
   for (std::uint32_t i = 0; i < s_.n_owned; ++i) {
     if (std::abs(s_.x[i] - a.x_line) > case_.fluid.dx || s_.y[i] > H - support) continue;
@@ -985,7 +983,7 @@ void Simulation::add_analysis(io::Summary& s) const {
     const auto& a = *case_.still_water;
     const double g = std::hypot(model_.gx, model_.gy);
     const double H = a.free_surface_y;
-    const double support = sph::support_radius(case_.fluid.kernel, model_.h);
+    const double support = case_.fluid.support_radius();
     double e2 = 0.0, r2 = 0.0, m0_err = 0.0, v2 = 0.0;
     for (std::uint32_t i = 0; i < s_.n_owned; ++i) {
       v2 += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i];
