@@ -1,10 +1,14 @@
 // Cost of the ghost geometry per near-wall fluid particle: candidate test (19), visibility,
 // subareas, subdivision and ghosts (20)-(22), for h = 1.3 dx (R = 2.6 dx), A_cr = 0.1 dx^2.
 // Particles are drawn at random distances in (0, R) from a flat wall made of segments of
-// length dx, and at random in the R x R square of a 90 degree concave corner. Counters:
-// ns_per_particle and ghosts_per_particle (mean over the particle set).
+// length dx, and at random in the R x R square of a 90 degree concave corner; each scene also
+// with its straight runs joined (GhostSegment::join). Counters: ns_per_particle and
+// ghosts_per_particle (mean over the particle set); for the flat wall grad_along_rms, the RMS
+// over the particles of sum VOL dW/dx of their ghosts (cubic spline, 1/dx), which the exact
+// integral makes zero: the quadrature's error along the wall, what the nodes add to it.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -33,7 +37,13 @@ void add_wall(std::vector<GhostSegment>& segs, Vec2 from, Vec2 to) {
 struct Scene {
   std::vector<GhostSegment> segs;  // what the particle's neighbouring cells would hold
   std::vector<Vec2> particles;
+  bool flat = false;  // a wall along x: the ghosts' sum of dW/dx should vanish
 };
+
+Scene joined(Scene s) {
+  for (auto& g : s.segs) g.join = 0;
+  return s;
+}
 
 Scene flat_wall_scene() {
   Scene s;
@@ -41,6 +51,7 @@ Scene flat_wall_scene() {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> x(-0.5 * kDx, 0.5 * kDx), y(0.0, kR);
   for (int k = 0; k < kParticles; ++k) s.particles.push_back({x(rng), y(rng)});
+  s.flat = true;
   return s;
 }
 
@@ -58,6 +69,22 @@ void run_ghosts(benchmark::State& state, const Scene& scene) {
   FixedList<Ghost, 2048> ghosts;
   CandidateList cands;
   long long n_ghosts = 0, n_particles = 0;
+  if (scene.flat) {  // outside the timed loop
+    const CubicSpline kernel(0.5 * kR);
+    double sum2 = 0.0;
+    for (const Vec2& xi : scene.particles) {
+      (void)select_candidates(scene.segs.data(), static_cast<int>(scene.segs.size()), xi, kR,
+                              cands);
+      (void)make_ghosts(xi, kR, kACr, cands, ghosts);
+      double gx = 0.0;
+      for (const Ghost& g : ghosts) {
+        const double r = norm(xi - g.x);
+        gx += g.vol * (xi.x - g.x.x) * kernel.f(r, 1.0 / r);
+      }
+      sum2 += gx * gx;
+    }
+    state.counters["grad_along_rms"] = std::sqrt(sum2 / kParticles);
+  }
   for (auto _ : state) {
     for (const Vec2& xi : scene.particles) {
       (void)select_candidates(scene.segs.data(), static_cast<int>(scene.segs.size()), xi, kR,
@@ -102,6 +129,12 @@ void BM_GhostsFlatWall(benchmark::State& state) {
 void BM_GhostsConcaveCorner(benchmark::State& state) {
   run_ghosts(state, concave_corner_scene());
 }
+void BM_GhostsFlatWallJoined(benchmark::State& state) {
+  run_ghosts(state, joined(flat_wall_scene()));
+}
+void BM_GhostsConcaveCornerJoined(benchmark::State& state) {
+  run_ghosts(state, joined(concave_corner_scene()));
+}
 void BM_PiecesFlatWall(benchmark::State& state) {
   run_pieces(state, flat_wall_scene());
 }
@@ -111,6 +144,8 @@ void BM_PiecesConcaveCorner(benchmark::State& state) {
 
 BENCHMARK(BM_GhostsFlatWall);
 BENCHMARK(BM_GhostsConcaveCorner);
+BENCHMARK(BM_GhostsFlatWallJoined);
+BENCHMARK(BM_GhostsConcaveCornerJoined);
 BENCHMARK(BM_PiecesFlatWall);
 BENCHMARK(BM_PiecesConcaveCorner);
 

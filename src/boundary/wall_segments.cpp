@@ -5,7 +5,8 @@
 
 namespace ghostfsi::boundary {
 
-void WallSegments::update(const fem::Structure& st, const std::vector<Slip>& slip_of_body) {
+void WallSegments::update(const fem::Structure& st, const std::vector<Slip>& slip_of_body,
+                          bool join_rigid_runs) {
   const auto& segs = st.segments();
   const auto &x = st.x(), &y = st.y(), &vx = st.vx(), &vy = st.vy();
   const auto &ax = st.ax(), &ay = st.ay();
@@ -20,7 +21,8 @@ void WallSegments::update(const fem::Structure& st, const std::vector<Slip>& sli
                 {x[s.b], y[s.b]},
                 {vx[s.a], vy[s.a]},
                 {vx[s.b], vy[s.b]},
-                static_cast<std::int32_t>(k)};
+                static_cast<std::int32_t>(k),
+                join_rigid_runs && st.body_is_rigid(s.body) ? s.body : -1};
     accel_[k] = {ax[s.a], ay[s.a], ax[s.b], ay[s.b]};
     accelerates_ =
         accelerates_ || ax[s.a] != 0.0 || ay[s.a] != 0.0 || ax[s.b] != 0.0 || ay[s.b] != 0.0;

@@ -20,8 +20,12 @@ class WallSegments {
   // Most segments the 3 x 3 cells around a point may hold (checked at binning by the caller).
   static constexpr int kMaxAround = 128;
 
-  // slip_of_body[b]: the condition on body b's segments.
-  void update(const fem::Structure& st, const std::vector<Slip>& slip_of_body);
+  // slip_of_body[b]: the condition on body b's segments. join_rigid_runs: a rigid body's
+  // segments carry its index as their join key, so that its straight runs make their ghosts
+  // as one piece (kernels::on_one_straight_run); a deformable body's never do, since its
+  // segments are parallel only until it bends.
+  void update(const fem::Structure& st, const std::vector<Slip>& slip_of_body,
+              bool join_rigid_runs = false);
   // Bins the segments into the grid's cells. The segments of fixed bodies are binned at the
   // first call only; later calls re-bin the moving ones (deformable or with a prescribed
   // motion), so a step pays for what moves.

@@ -495,6 +495,14 @@ Case load_case(const CaseDocument& doc) {
               "must be at least 1 (1: the raw acceleration, unstable for the FSI2 bar)");
     }
     c.boundary.wall_acceleration_steps = static_cast<int>(steps);
+    c.boundary.join_straight_runs = b->boolean_or(
+        "join_straight_runs", false,
+        "make the ghosts of a rigid body's straight runs of segments as one piece each");
+    if (c.boundary.join_straight_runs && c.boundary.method == BoundaryMethod::mirror) {
+      b->fail("join_straight_runs",
+              "applies to the ghost particles and has no effect with method = \"mirror\"; "
+              "leave it out");
+    }
     if (b->has("free_slip")) {
       for (const auto& body : b->strings("free_slip", "bodies with free-slip walls")) {
         bool known = false;

@@ -175,6 +175,10 @@ struct BoundarySpec {
   // Steps the deformable nodes' acceleration is averaged over (exponentially) before the ghosts
   // take it; see fem::Structure::set_acceleration_average. Prescribed motions are exact.
   int wall_acceleration_steps = 16;
+  // boundary.join_straight_runs: a rigid body's parallel neighbouring segments make their ghosts
+  // as one piece (kernels::on_one_straight_run), so the ghosts' quadrature does not depend on
+  // where the elements end (not the paper's: it makes ghosts per segment).
+  bool join_straight_runs = false;
 };
 
 // Hydrostatic tank (section 7.1): pressure along a vertical line against rho0 g (H - y),

@@ -411,6 +411,10 @@ bool Structure::moves() const {
   return false;
 }
 
+bool Structure::body_is_rigid(int b) const {
+  return bodies_[b].kind == BodyKind::kRigid;
+}
+
 bool Structure::body_moves(int b) const {
   const Body& body = bodies_[b];
   return body.kind != BodyKind::kRigid || body.motion.kind != MotionKind::kFixed;

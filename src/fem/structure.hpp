@@ -78,6 +78,7 @@ class Structure {
   [[nodiscard]] bool moves() const;
   // Body b deforms or follows a prescribed motion.
   [[nodiscard]] bool body_moves(int b) const;
+  [[nodiscard]] bool body_is_rigid(int b) const;
   [[nodiscard]] int num_nodes() const { return static_cast<int>(x_.size()); }
   [[nodiscard]] int num_elements() const;  // deformable elements
   [[nodiscard]] int num_bodies() const { return static_cast<int>(bodies_.size()); }

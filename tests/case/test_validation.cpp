@@ -104,6 +104,15 @@ TEST(CaseValidation, CalibratedGhostPressureNeedsGhosts) {
   EXPECT_NE(e.find("method = \"mirror\""), std::string::npos) << e;
 }
 
+// Joining the ghosts' straight runs means nothing to mirror walls: refused, like the above.
+TEST(CaseValidation, JoinedStraightRunsNeedGhosts) {
+  const auto e = error_of(std::string(base) +
+                          "\n[boundary]\nmethod = \"mirror\"\njoin_straight_runs = true\n");
+  EXPECT_NE(e.find("boundary.join_straight_runs"), std::string::npos) << e;
+  EXPECT_NE(e.find("method = \"mirror\""), std::string::npos) << e;
+  EXPECT_EQ(error_of(std::string(base) + "\n[boundary]\njoin_straight_runs = true\n"), "");
+}
+
 // Choosing a displacement that is switched off would silently do nothing: it is refused.
 TEST(CaseValidation, DeltaPlusDisplacementNeedsABeta) {
   const auto e = error_of(base, {"fluid.shifting=\"delta_plus\""});

@@ -177,7 +177,7 @@ TEST(GhostSubdivision, ChildrenAreAtMostThreeQuartersAndConserveArea) {
 
   Subarea c1, c2;
   const Subarea tri = make_triangle({0, 0}, {4, 0}, {1, 1});
-  split_triangle(tri, c1, c2);
+  split_triangle(tri, {0.0, 0.0}, c1, c2);
   EXPECT_NEAR(triangle_area(c1.a, c1.b, c1.c), 1.0, 1e-15);
   EXPECT_NEAR(triangle_area(c2.a, c2.b, c2.c), 1.0, 1e-15);
   EXPECT_DOUBLE_EQ(c1.b.x, 2.0);  // midpoint of the longest edge (0,0)-(4,0)
@@ -185,7 +185,7 @@ TEST(GhostSubdivision, ChildrenAreAtMostThreeQuartersAndConserveArea) {
 
 TEST(GhostSubdivision, EveryShapeBelowCriticalAreaAndAreaKept) {
   const double R = 2.6, a_cr = 0.1;
-  FixedList<Subarea, 3> roots;
+  RootList roots;
   ASSERT_TRUE(roots.push(make_triangle({0.3, -1.0}, {-0.7, -1.1}, {-1.5, -2.0})));
   ASSERT_TRUE(roots.push(make_arch({0, 0}, R, -2.5, 2.2)));
   double total = 0.0;

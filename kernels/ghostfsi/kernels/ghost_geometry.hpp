@@ -108,16 +108,39 @@ inline const char* to_string(GhostStatus s) {
 //
 // id is the caller's own segment number (FEM edge, global index); the ghost method never
 // reads it and hands it back so forces can go to the right nodes (27).
+//
+// join >= 0 marks a segment whose straight runs may be integrated as one piece: neighbours
+// with the same key that share a node and are parallel (on_one_straight_run) get their ghosts
+// from the run's subarea, each ghost going to the segment under its foot point. The subareas
+// tile the same region either way; what changes is that the quadrature no longer cuts the
+// region at every node, whose error a particle sliding along the wall feels as a force that
+// changes with its position relative to the nodes (GHOST_NOTES.md, "Straight runs"). -1: never.
 struct GhostSegment {
   Vec2 a, b;
   Vec2 va, vb;
   std::int32_t id;
+  std::int32_t join = -1;
 };
 
 inline Vec2 fluid_normal(const GhostSegment& s) {
   const Vec2 t = s.b - s.a;
   const double inv = 1.0 / norm(t);
   return {t.y * inv, -t.x * inv};
+}
+
+// Relative sine of the angle between two segments taken as parallel: far below any mesh's
+// intended kink, far above the round-off of nodes placed along one line.
+inline constexpr double kParallelTolerance = 1e-9;
+
+// s and q lie on one straight run: the same non-negative join key, a node in common (exactly:
+// a mesh's segments read their nodes from one array) with q following s or s following q,
+// and parallel to kParallelTolerance.
+inline bool on_one_straight_run(const GhostSegment& s, const GhostSegment& q) {
+  if (s.join < 0 || s.join != q.join) return false;
+  const bool shared = (s.b.x == q.a.x && s.b.y == q.a.y) || (s.a.x == q.b.x && s.a.y == q.b.y);
+  if (!shared) return false;
+  const Vec2 ds = s.b - s.a, dq = q.b - q.a;
+  return dot(ds, dq) > 0.0 && std::fabs(cross(ds, dq)) <= kParallelTolerance * norm(ds) * norm(dq);
 }
 
 // Signed distance of x from the segment's line, positive on the fluid side: d1 of (25).

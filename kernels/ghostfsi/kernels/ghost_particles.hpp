@@ -7,11 +7,12 @@
 // max(1, 8 a / A_cr) ghosts (by induction over the splits: triangle children are a/2; an
 // arch's children are its chord triangle, at least 2/pi of it, and two half-arches, each at
 // least 1/8 of it, so no split of a shape above A_cr leaves more than 8 ghosts per A_cr).
-// The shapes of one particle are at most 3 per piece and tile at most the disc, so
-//   ghosts <= 3 pieces + 8 pi R^2 / A_cr,
+// The shapes of one particle are at most kMaxRoots = 5 per piece and tile at most the disc, so
+//   ghosts <= 5 pieces + 8 pi R^2 / A_cr,
 // which ghost_count_bound() gives. For h = 1.3 dx (R = 2.6 dx) and A_cr = 0.1 dx^2 this is
-// 3 pieces + 1699, far above what tests/ghost measures (src/boundary/GHOST_NOTES.md). Size per-thread
-// ghost buffers from the bound once at scene build; a too small one is reported, not cut.
+// 5 pieces + 1699, far above what tests/ghost measures (src/boundary/GHOST_NOTES.md). Size
+// per-thread ghost buffers from the bound once at scene build; a too small one is reported, not
+// cut.
 #pragma once
 
 #include <cmath>
@@ -57,7 +58,7 @@ inline double critical_area(double particle_area, double ratio = 0.1) {
 }
 
 inline int ghost_count_bound(double R, double a_cr, int pieces) {
-  return 3 * pieces + static_cast<int>(std::ceil(8.0 * pi * R * R / a_cr));
+  return kMaxRoots * pieces + static_cast<int>(std::ceil(8.0 * pi * R * R / a_cr));
 }
 
 // A segment as the ghosts of one piece need it, with its two divisions done once.
@@ -73,15 +74,15 @@ inline SegmentFrame frame_of(const GhostSegment& s) {
   return {s.a, d, 1.0 / std::sqrt(len2), 1.0 / len2};
 }
 
-// The ghost of a final shape: position, volume and where it sits relative to its segment.
-// Every point of a subarea is beyond the segment's line (it lies on rays from x_i past the
-// segment), so d2 >= 0 up to round-off, clamped. The foot point of a ghost behind a clipped
+// The ghost of a final shape at x (its centroid) with volume vol: where it sits relative to its
+// segment. Every point of a subarea is beyond the segment's line (it lies on rays from x_i past
+// the segment), so d2 >= 0 up to round-off, clamped. The foot point of a ghost behind a clipped
 // or partly hidden segment can fall past a node; it is clamped to the segment, whose end
 // velocity is then the wall velocity there.
-inline Ghost ghost_of(const Subarea& s, Vec2 xi, double R, const SegmentFrame& f, int segment) {
+inline Ghost ghost_at(Vec2 x, double vol, const SegmentFrame& f, int segment) {
   Ghost g;
-  g.x = shape_centroid(s, xi, R);
-  g.vol = s.area;
+  g.x = x;
+  g.vol = vol;
   const Vec2 r = g.x - f.a;
   const double beyond = cross(f.d, r) * f.inv_len;  // -(n . r), n = (d.y, -d.x) / |d|
   g.d2 = beyond > 0.0 ? beyond : 0.0;
@@ -90,6 +91,87 @@ inline Ghost ghost_of(const Subarea& s, Vec2 xi, double R, const SegmentFrame& f
   g.segment = segment;
   return g;
 }
+
+inline Ghost ghost_of(const Subarea& s, Vec2 xi, double R, const SegmentFrame& f, int segment) {
+  return ghost_at(shape_centroid(s, xi, R), s.area, f, segment);
+}
+
+// Piece k runs on into the piece after it, cyclically (a run can straddle the cut at +-pi,
+// where the piece kept last continues into the first, 2 pi further on): contiguous in angle
+// and on one straight run of segments (on_one_straight_run).
+inline bool joins_next(const PieceList& pieces, const CandidateList& cands, int k) {
+  const int n = pieces.size();
+  const int j = k + 1 < n ? k + 1 : 0;
+  if (j == k) return false;
+  const double next_theta1 = j > k ? pieces[j].theta1 : pieces[j].theta1 + 2.0 * pi;
+  return pieces[k].theta2 == next_theta1 &&
+         on_one_straight_run(cands[pieces[k].segment], cands[pieces[j].segment]);
+}
+
+// A straight run of visible pieces taken as one: `piece` spans from the P1 of pieces[first]
+// to the P2 of the last of its `count` pieces (cyclically, 2 pi further on past the cut), and
+// its segment is the first's. count = 1: a piece on its own, as visible_pieces gave it.
+struct PieceRun {
+  VisiblePiece piece;
+  int first, count;
+};
+using RunList = FixedList<PieceRun, kMaxPieces>;
+
+// The pieces gathered into straight runs. A run starts at a piece its predecessor does not
+// run into; if every piece ran on (a closed chain cannot: a straight run spans less than pi),
+// each is taken on its own. Without join keys this is the pieces themselves, in their order.
+inline void straight_runs(const PieceList& pieces, const CandidateList& cands, RunList& out) {
+  out.clear();
+  const int n = pieces.size();
+  int start = 0;
+  while (start < n && joins_next(pieces, cands, start > 0 ? start - 1 : n - 1)) ++start;
+  const bool cyclic = start == n;
+  if (cyclic) start = 0;
+  for (int done = 0; done < n;) {
+    const int first = (start + done) % n;
+    int last = first, count = 1;
+    while (!cyclic && count < n && joins_next(pieces, cands, last)) {
+      last = (last + 1) % n;
+      ++count;
+    }
+    done += count;
+    PieceRun r{pieces[first], first, count};
+    if (count > 1) {
+      const VisiblePiece& end = pieces[last];
+      r.piece.theta2 = last < first ? end.theta2 + 2.0 * pi : end.theta2;
+      r.piece.p2 = end.p2;
+      r.piece.p2_on_circle = end.p2_on_circle;
+    }
+    (void)out.push(r);  // cannot fail: no more runs than pieces
+  }
+}
+
+// The segments of one straight run, for the owner of each ghost: the segment under its foot
+// point, or the nearest one where the foot falls past the run's ends.
+struct RunSegments {
+  FixedList<SegmentFrame, kMaxPieces> frame;
+  FixedList<int, kMaxPieces> segment;
+  void assign(const PieceRun& r, const PieceList& pieces, const CandidateList& cands) {
+    frame.clear();
+    segment.clear();
+    for (int m = 0, k = r.first; m < r.count; ++m, k = (k + 1) % pieces.size()) {
+      (void)frame.push(frame_of(cands[pieces[k].segment]));  // count <= kMaxPieces
+      (void)segment.push(pieces[k].segment);
+    }
+  }
+  [[nodiscard]] int owner_of(Vec2 x) const {
+    int best = 0;
+    double best_out = 0.0;
+    for (int m = 0; m < frame.size(); ++m) {
+      const SegmentFrame& f = frame[m];
+      const double t = dot(x - f.a, f.d) * f.inv_len2;
+      const double out = (t < 0.0 ? -t : (t > 1.0 ? t - 1.0 : 0.0)) / f.inv_len;
+      if (out == 0.0) return m;
+      if (m == 0 || out < best_out) best = m, best_out = out;
+    }
+    return best;
+  }
+};
 
 // All ghosts of particle x_i (support radius R, critical area a_cr) from its candidates
 // (select_candidates()). On any status but ok the sink holds an incomplete set.
@@ -101,16 +183,32 @@ inline GhostResult make_ghosts(Vec2 xi, double R, double a_cr, const CandidateLi
   res.status = visible_pieces(cands, xi, R, pieces);
   if (res.status != GhostStatus::ok) return res;
   res.pieces = pieces.size();
-  FixedList<Subarea, 3> roots;
-  for (const VisiblePiece& p : pieces) {
+  RunList runs;
+  straight_runs(pieces, cands, runs);
+  RootList roots;
+  RunSegments members;
+  for (const PieceRun& r : runs) {
+    const VisiblePiece& p = r.piece;
     fundamental_shapes(p, xi, R, roots);
-    const SegmentFrame frame = frame_of(cands[p.segment]);
-    auto emit = [&](const Subarea& s) {
-      if (sink.size == sink.capacity) return false;
-      sink.data[sink.size++] = ghost_of(s, xi, R, frame, p.segment);
-      return true;
-    };
-    res.status = subdivide(roots, xi, R, a_cr, emit, &res.max_stack);
+    if (r.count == 1) {
+      const SegmentFrame frame = frame_of(cands[p.segment]);
+      auto emit = [&](const Subarea& s) {
+        if (sink.size == sink.capacity) return false;
+        sink.data[sink.size++] = ghost_of(s, xi, R, frame, p.segment);
+        return true;
+      };
+      res.status = subdivide(roots, xi, R, a_cr, emit, &res.max_stack);
+    } else {
+      members.assign(r, pieces, cands);
+      auto emit = [&](const Subarea& s) {
+        if (sink.size == sink.capacity) return false;
+        const Vec2 x = shape_centroid(s, xi, R);
+        const int m = members.owner_of(x);
+        sink.data[sink.size++] = ghost_at(x, s.area, members.frame[m], members.segment[m]);
+        return true;
+      };
+      res.status = subdivide(roots, xi, R, a_cr, emit, &res.max_stack);
+    }
     if (res.status != GhostStatus::ok) return res;
   }
   return res;

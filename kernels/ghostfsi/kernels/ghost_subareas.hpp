@@ -2,8 +2,9 @@
 // Figs. 3-4). The subarea of piece P1P2 at angles theta1, theta2 is the part of the support
 // disc beyond the piece inside the cone from x_i through P1 and P2: the quadrilateral
 // P1 P2 Q2 Q1 with Q = x_i + R e(theta), cut into two triangles (one when an end lies on the
-// circle), plus the arch between the chord Q1Q2 and the arc. Summed over the pieces this is
-// sector minus triangle x_i P1 P2, so the subareas tile the blocked part of the disc.
+// circle; four, along both diagonals, when they are equal), plus the arch between the chord Q1Q2
+// and the arc. Summed over the pieces this is sector minus triangle x_i P1 P2, so the subareas tile
+// the blocked part of the disc.
 //
 // Subdivision stack capacity, and why it suffices. Every child is at most 3/4 of its
 // parent's area: a triangle halves at the midpoint of its longest edge; an arch of opening
@@ -13,9 +14,10 @@
 // is smaller than the half disc pi R^2 / 2. A shape at depth k has area <= (3/4)^k A_root and
 // exists only if its parent, at most (3/4)^(k-1) A_root, exceeded A_cr; hence the depth is at
 // most D = floor(log(A_root / A_cr) / log(4/3)) + 1. The depth-first stack holds at most the
-// 2 remaining roots, 2 pending siblings per level above the deepest and the 3 children just
-// pushed: 2 D + 3 entries. For R = 2h with dx >= h/2 (R <= 4 dx) and A_cr >= 0.01 dx^2,
-// A_root / A_cr <= 8 pi / 0.01 = 2513, D <= 28 and the stack needs <= 59 of its 64 entries.
+// 4 remaining roots (of kMaxRoots), 2 pending siblings per level above the deepest and the 3
+// children just pushed: 2 D + 5 entries. For R = 2h with dx >= h/2 (R <= 4 dx) and
+// A_cr >= 0.01 dx^2, A_root / A_cr <= 8 pi / 0.01 = 2513, D <= 28 and the stack needs <= 61
+// of its 64 entries.
 #pragma once
 
 #include <cmath>
@@ -41,6 +43,9 @@ struct Subarea {
 };
 
 inline constexpr int kSubdivisionStack = 64;
+// Shapes of one piece: the arch and up to four triangles of the quadrilateral.
+inline constexpr int kMaxRoots = 5;
+using RootList = FixedList<Subarea, kMaxRoots>;
 inline constexpr double kMaxChildAreaFraction = 0.75;
 
 // Depth and stack use that the subdivision of one root of area a_root can reach (see top).
@@ -49,7 +54,17 @@ inline int subdivision_depth_bound(double a_root, double a_cr) {
   return static_cast<int>(std::floor(std::log(a_root / a_cr) / std::log(1.0 / 0.75))) + 1;
 }
 inline int subdivision_stack_bound(int depth) {
-  return 2 * depth + 3;
+  return 2 * depth + kMaxRoots;
+}
+
+// Relative difference of two squared lengths below which they count as equal. A scene with a
+// mirror symmetry (a particle above a straight wall) makes diagonals and edges equal exactly,
+// and round-off would then pick one of them: the same one for every particle along the wall,
+// so that their ghosts all lean the same way and push the fluid along it (GHOST_NOTES.md,
+// "Ties"). Such ties are decided by the geometry instead.
+inline constexpr double kTieTolerance = 1e-9;
+inline bool nearly_equal(double a2, double b2) {
+  return std::fabs(a2 - b2) <= kTieTolerance * (a2 + b2);
 }
 
 inline double triangle_area(Vec2 a, Vec2 b, Vec2 c) {
@@ -121,12 +136,11 @@ inline Vec2 shape_centroid(const Subarea& s, Vec2 xi, double R) {
                                        : arch_centroid(xi, R, s.theta1, s.phi);
 }
 
-// The piece's subarea as fundamental shapes: up to two triangles of the quadrilateral
-// P1 P2 Q2 Q1 (cut along P1 Q2; the one with its P on the circle is empty and left out)
+// The piece's subarea as fundamental shapes: the triangles of the quadrilateral P1 P2 Q2 Q1
+// (cut along its shorter diagonal; the one with its P on the circle is empty and left out)
 // and the arch. The quadrilateral is convex (it is triangle x_i Q1 Q2 minus x_i P1 P2), so
-// either diagonal cuts it into two triangles inside it.
-inline void fundamental_shapes(const VisiblePiece& p, Vec2 xi, double R,
-                               FixedList<Subarea, 3>& out) {
+// either diagonal cuts it into two triangles inside it, and the diagonals cross inside it.
+inline void fundamental_shapes(const VisiblePiece& p, Vec2 xi, double R, RootList& out) {
   out.clear();
   const double phi = p.theta2 - p.theta1;
   const Vec2 q1 = xi + R * unit_at(p.theta1);
@@ -137,7 +151,17 @@ inline void fundamental_shapes(const VisiblePiece& p, Vec2 xi, double R,
   // depend on the orientation, so a mirrored scene gets mirrored ghosts (a fixed diagonal
   // gave 135 ghosts at a left wall and 121 at the mirror point at a right wall), and the
   // triangles are the less slender pair.
-  if (p.p1_on_circle || p.p2_on_circle || norm2(q2 - p1) <= norm2(q1 - p2)) {
+  const double diag_a = norm2(q2 - p1), diag_b = norm2(q1 - p2);
+  if (!p.p1_on_circle && !p.p2_on_circle && nearly_equal(diag_a, diag_b)) {
+    // Equal diagonals: a trapezoid symmetric about the particle's normal to the wall. Either
+    // diagonal would break the symmetry; both cut it into four triangles, mirror images in pairs.
+    const Vec2 e = q2 - p1, f = q1 - p2;
+    const Vec2 x = p1 + (cross(p2 - p1, f) / cross(e, f)) * e;
+    (void)out.push(make_triangle(p1, p2, x));
+    (void)out.push(make_triangle(p2, q2, x));
+    (void)out.push(make_triangle(q2, q1, x));
+    (void)out.push(make_triangle(q1, p1, x));
+  } else if (p.p1_on_circle || p.p2_on_circle || diag_a <= diag_b) {
     if (!p.p2_on_circle) (void)out.push(make_triangle(p1, p.p2, q2));
     if (!p.p1_on_circle) (void)out.push(make_triangle(p1, q2, q1));
   } else {
@@ -147,13 +171,41 @@ inline void fundamental_shapes(const VisiblePiece& p, Vec2 xi, double R,
   (void)out.push(make_arch(R, p.theta1, phi, q1, q2));
 }
 
-// Fig. 4(a): two triangles at the midpoint of the longest edge.
-inline void split_triangle(const Subarea& t, Subarea& c1, Subarea& c2) {
-  const double lab = norm2(t.b - t.a), lbc = norm2(t.c - t.b), lca = norm2(t.a - t.c);
-  Vec2 p = t.a, q = t.b, r = t.c;  // longest edge p q, opposite vertex r
-  if (lbc >= lab && lbc >= lca) {
+// Fig. 4(a): two triangles at the midpoint of the longest edge. Where two or three edges are
+// longest together (nearly_equal), round-off would pick one, and a mirrored triangle would not be
+// split as the mirror of its image (kTieTolerance). The geometry picks instead, by a distance the
+// mirror keeps: of the longest edges, the one whose midpoint is nearest x_i, where the kernel is
+// steepest. Where two of them are nearest together, the triangle is symmetric about a line through
+// x_i, and the third edge is split, along that line, into two mirror images. Any median halves
+// the area, so the depth and stack bounds above hold whichever edge it is.
+inline void split_triangle(const Subarea& t, Vec2 xi, Subarea& c1, Subarea& c2) {
+  const double len[3] = {norm2(t.b - t.a), norm2(t.c - t.b), norm2(t.a - t.c)};  // ab, bc, ca
+  const double longest = std::fmax(len[0], std::fmax(len[1], len[2]));
+  bool tied[3];
+  int n_tied = 0;
+  for (int k = 0; k < 3; ++k) n_tied += (tied[k] = nearly_equal(len[k], longest)) ? 1 : 0;
+  int e = tied[0] ? 0 : (tied[1] ? 1 : 2);
+  if (n_tied > 1) {
+    const Vec2 mid[3] = {0.5 * (t.a + t.b), 0.5 * (t.b + t.c), 0.5 * (t.c + t.a)};
+    double near[3];
+    for (int k = 0; k < 3; ++k) near[k] = norm2(mid[k] - xi);
+    for (int k = 0; k < 3; ++k) {
+      if (tied[k] && near[k] < near[e]) e = k;
+    }
+    int at_nearest = 0, other = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (tied[k] && nearly_equal(near[k], near[e])) {
+        ++at_nearest;
+      } else {
+        other = k;
+      }
+    }
+    if (at_nearest == 2) e = other;
+  }
+  Vec2 p = t.a, q = t.b, r = t.c;  // the edge p q split, opposite vertex r
+  if (e == 1) {
     p = t.b, q = t.c, r = t.a;
-  } else if (lca >= lab && lca >= lbc) {
+  } else if (e == 2) {
     p = t.c, q = t.a, r = t.b;
   }
   const Vec2 m = 0.5 * (p + q);
@@ -179,8 +231,8 @@ inline void split_arch(const Subarea& s, Vec2 xi, double R, Subarea& a1, Subarea
 // the same shapes in the same order, without reading back a shape the moment it was stored
 // (a stall of the store-to-load forwarding that was a third of this loop's time).
 template <class Emit>
-GhostStatus subdivide(const FixedList<Subarea, 3>& roots, Vec2 xi, double R, double a_cr,
-                      Emit&& emit, int* max_stack = nullptr) {
+GhostStatus subdivide(const RootList& roots, Vec2 xi, double R, double a_cr, Emit&& emit,
+                      int* max_stack = nullptr) {
   FixedList<Subarea, kSubdivisionStack> stack;
   for (int k = roots.size() - 1; k >= 0; --k) (void)stack.push(roots[k]);
   int deepest = stack.size();
@@ -191,7 +243,7 @@ GhostStatus subdivide(const FixedList<Subarea, 3>& roots, Vec2 xi, double R, dou
       if (stack.size() + 3 > kSubdivisionStack) return GhostStatus::subdivision_stack_overflow;
       if (s.kind == ShapeKind::triangle) {
         Subarea c1, c2;
-        split_triangle(s, c1, c2);
+        split_triangle(s, xi, c1, c2);
         (void)stack.push(c2);
         s = c1;
         if (stack.size() + 1 > deepest) deepest = stack.size() + 1;
