@@ -147,29 +147,33 @@ inline void straight_runs(const PieceList& pieces, const CandidateList& cands, R
 }
 
 // The segments of one straight run, for the owner of each ghost: the segment under its foot
-// point, or the nearest one where the foot falls past the run's ends.
+// point, or the nearest one where the foot falls past the run's ends. Along the run's direction
+// u the segments follow one another, so each is the interval up to its far end `until`.
 struct RunSegments {
   FixedList<SegmentFrame, kMaxPieces> frame;
   FixedList<int, kMaxPieces> segment;
+  FixedList<double, kMaxPieces> until;
+  Vec2 origin{}, u{};
   void assign(const PieceRun& r, const PieceList& pieces, const CandidateList& cands) {
     frame.clear();
     segment.clear();
+    until.clear();
     for (int m = 0, k = r.first; m < r.count; ++m, k = (k + 1) % pieces.size()) {
-      (void)frame.push(frame_of(cands[pieces[k].segment]));  // count <= kMaxPieces
+      const GhostSegment& s = cands[pieces[k].segment];
+      (void)frame.push(frame_of(s));  // count <= kMaxPieces
       (void)segment.push(pieces[k].segment);
     }
+    // Pieces run in increasing angle, from each segment's B end to its A end (A -> B turns
+    // clockwise seen from the particle), so u points from B to A of the first segment.
+    origin = frame[0].a + frame[0].d;  // its B
+    u = (-frame[0].inv_len) * frame[0].d;
+    for (int m = 0; m < frame.size(); ++m) (void)until.push(dot(frame[m].a - origin, u));
   }
   [[nodiscard]] int owner_of(Vec2 x) const {
-    int best = 0;
-    double best_out = 0.0;
-    for (int m = 0; m < frame.size(); ++m) {
-      const SegmentFrame& f = frame[m];
-      const double t = dot(x - f.a, f.d) * f.inv_len2;
-      const double out = (t < 0.0 ? -t : (t > 1.0 ? t - 1.0 : 0.0)) / f.inv_len;
-      if (out == 0.0) return m;
-      if (m == 0 || out < best_out) best = m, best_out = out;
-    }
-    return best;
+    const double s = dot(x - origin, u);
+    int m = 0;
+    while (m + 1 < until.size() && s > until[m]) ++m;
+    return m;
   }
 };
 
