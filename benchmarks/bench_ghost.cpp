@@ -26,7 +26,7 @@ constexpr int kParticles = 1024;
 // Segments of length dx from x0 to x1 along a line, fluid on the right of the walk.
 void add_wall(std::vector<GhostSegment>& segs, Vec2 from, Vec2 to) {
   const Vec2 d = to - from;
-  const int n = static_cast<int>(norm(d) / kDx + 0.5);
+  const int n = static_cast<int>(std::lround(norm(d) / kDx));
   for (int k = 0; k < n; ++k) {
     const Vec2 a = from + (static_cast<double>(k) / n) * d;
     const Vec2 b = from + (static_cast<double>(k + 1) / n) * d;
@@ -85,7 +85,7 @@ void run_ghosts(benchmark::State& state, const Scene& scene) {
     }
     state.counters["grad_along_rms"] = std::sqrt(sum2 / kParticles);
   }
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     for (const Vec2& xi : scene.particles) {
       (void)select_candidates(scene.segs.data(), static_cast<int>(scene.segs.size()), xi, kR,
                               cands);
@@ -107,7 +107,7 @@ void run_pieces(benchmark::State& state, const Scene& scene) {
   CandidateList cands;
   PieceList pieces;
   long long n_pieces = 0, n_particles = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     for (const Vec2& xi : scene.particles) {
       (void)select_candidates(scene.segs.data(), static_cast<int>(scene.segs.size()), xi, kR,
                               cands);

@@ -145,8 +145,8 @@ TEST(GhostStraightRuns, KernelGradientAlongTheWallNoLongerDependsOnTheNodes) {
     return gx;
   };
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (double x = -0.5; x <= 0.5; x += 0.01) {
-    const Vec2 xi{x, 0.5 * kDx};
+  for (int i = -50; i <= 50; ++i) {
+    const Vec2 xi{0.01 * i, 0.5 * kDx};
     const double gx[3] = {sum_along(cut, xi), sum_along(with_join(cut, 0), xi),
                           sum_along(whole, xi)};
     for (int m = 0; m < 3; ++m) lo[m] = std::fmin(lo[m], gx[m]), hi[m] = std::fmax(hi[m], gx[m]);

@@ -99,7 +99,8 @@ TEST(GhostSymmetry, StraightWallGivesNoKernelGradientAlongIt) {
   for (double angle : {0.0, kPi / 6.0, -0.5 * kPi, kPi, 2.5}) {
     const auto wall = rotated(polyline({{kL, 0.0}, {-kL, 0.0}}), angle);
     const Vec2 t = rotate({1.0, 0.0}, angle);
-    for (double d = 0.05; d < kR; d += 0.05) {
+    for (int i = 1; i <= 51; ++i) {  // d = 0.05 ... 2.55 < R
+      const double d = 0.05 * i;
       for (double a_cr : {0.1, 0.03, 0.01}) {
         const KernelSums s = sums_of(wall, rotate({0.0, d}, angle), a_cr);
         if (s.scale == 0.0) continue;  // d within round-off of R: slivers where W vanishes
