@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ghost_reference.hpp"
+#include "ghost_set.hpp"
 #include "ghostfsi/kernels/ghost_particles.hpp"
 
 namespace {
@@ -17,19 +18,12 @@ namespace {
 using namespace ghostfsi::kernels;
 using namespace ghost_test;
 
-constexpr double kDx = 1.0;
-constexpr double kR = 2.6 * kDx;
-constexpr double kL = 3.0 * kR;
-
+// The ghosts and the candidates they index.
 std::vector<Ghost> ghosts_of(const std::vector<GhostSegment>& segs, Vec2 xi, double a_cr,
                              CandidateList& cands) {
-  EXPECT_EQ(select_candidates(segs.data(), static_cast<int>(segs.size()), xi, kR, cands),
-            GhostStatus::ok);
-  std::vector<Ghost> g(static_cast<std::size_t>(ghost_count_bound(kR, a_cr, kMaxPieces)));
-  GhostSink sink{g.data(), static_cast<int>(g.size()), 0};
-  EXPECT_EQ(make_ghosts(xi, kR, a_cr, cands, sink).status, GhostStatus::ok);
-  g.resize(static_cast<std::size_t>(sink.size));
-  return g;
+  GhostSet s = ghosts_for(segs, xi, kR, a_cr);
+  cands = s.cands;
+  return s.ghosts;
 }
 
 std::vector<GhostSegment> with_join(std::vector<GhostSegment> segs, int key) {

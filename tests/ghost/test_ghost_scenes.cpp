@@ -14,42 +14,13 @@
 #include <vector>
 
 #include "ghost_reference.hpp"
+#include "ghost_set.hpp"
 #include "ghostfsi/kernels/ghost_particles.hpp"
 
 namespace {
 
 using namespace ghostfsi::kernels;
 using namespace ghost_test;
-
-constexpr double kDx = 1.0;
-constexpr double kH = 1.3 * kDx;
-constexpr double kR = 2.0 * kH;
-constexpr double kL = 3.0 * kR;  // walls reach well past the disc
-
-struct GhostSet {
-  std::vector<Ghost> ghosts;
-  PieceList pieces;
-  CandidateList cands;
-  GhostResult result;
-  double area() const {
-    double a = 0.0;
-    for (const auto& g : ghosts) a += g.vol;
-    return a;
-  }
-};
-
-GhostSet ghosts_for(const std::vector<GhostSegment>& segs, Vec2 xi, double R, double a_cr) {
-  GhostSet s;
-  EXPECT_EQ(select_candidates(segs.data(), static_cast<int>(segs.size()), xi, R, s.cands),
-            GhostStatus::ok);
-  EXPECT_EQ(visible_pieces(s.cands, xi, R, s.pieces), GhostStatus::ok);
-  s.ghosts.resize(static_cast<std::size_t>(ghost_count_bound(R, a_cr, s.pieces.size())));
-  GhostSink sink{s.ghosts.data(), static_cast<int>(s.ghosts.size()), 0};
-  s.result = make_ghosts(xi, R, a_cr, s.cands, sink);
-  EXPECT_EQ(s.result.status, GhostStatus::ok);
-  s.ghosts.resize(static_cast<std::size_t>(sink.size));
-  return s;
-}
 
 double segment_area(double R, double d) {
   return R * R * std::acos(d / R) - d * std::sqrt(R * R - d * d);

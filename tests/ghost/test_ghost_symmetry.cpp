@@ -10,15 +10,13 @@
 #include <vector>
 
 #include "ghost_reference.hpp"
+#include "ghost_set.hpp"
 #include "ghostfsi/kernels/ghost_particles.hpp"
 
 namespace {
 
 using namespace ghostfsi::kernels;
 using namespace ghost_test;
-
-constexpr double kR = 2.6;
-constexpr double kL = 3.0 * kR;
 
 struct KernelSums {
   double m0 = 0.0, gx = 0.0, gy = 0.0;  // sum VOL W and sum VOL grad_i W
@@ -27,18 +25,12 @@ struct KernelSums {
 
 KernelSums sums_of(const std::vector<GhostSegment>& segs, Vec2 xi, double a_cr) {
   const CubicSpline k(0.5 * kR);
-  CandidateList cands;
-  EXPECT_EQ(select_candidates(segs.data(), static_cast<int>(segs.size()), xi, kR, cands),
-            GhostStatus::ok);
-  std::vector<Ghost> g(static_cast<std::size_t>(ghost_count_bound(kR, a_cr, kMaxPieces)));
-  GhostSink sink{g.data(), static_cast<int>(g.size()), 0};
-  EXPECT_EQ(make_ghosts(xi, kR, a_cr, cands, sink).status, GhostStatus::ok);
   KernelSums s;
-  for (int n = 0; n < sink.size; ++n) {
-    const Vec2 r = xi - g[n].x;
+  for (const Ghost& g : ghosts_for(segs, xi, kR, a_cr).ghosts) {
+    const Vec2 r = xi - g.x;
     const double d = norm(r);
-    const double f = k.f(d, 1.0 / d) * g[n].vol;
-    s.m0 += k.w(d) * g[n].vol;
+    const double f = k.f(d, 1.0 / d) * g.vol;
+    s.m0 += k.w(d) * g.vol;
     s.gx += r.x * f;
     s.gy += r.y * f;
     s.scale += d * std::fabs(f);
