@@ -121,9 +121,10 @@ void check_scene(const std::vector<GhostSegment>& segs, Vec2 xi, const char* nam
     }
     if (owners > 1 || owner != h.id) {
       ++wrong;
-      if (wrong <= 3)
+      if (wrong <= 3) {
         ADD_FAILURE() << "theta " << th << ": " << owners << " pieces, owner " << owner
                       << ", nearest " << h.id;
+      }
     }
   }
   EXPECT_EQ(wrong, 0);
@@ -146,8 +147,8 @@ std::vector<GhostSegment> flat_wall() {
 
 TEST(GhostFlatWall, AreaIsTheCircularSegment) {
   double worst = 0.0;
-  for (double f = 0.01; f < 0.995; f += 0.01) {
-    const double d = f * kR;
+  for (int i = 1; i <= 99; ++i) {  // f = 0.01 ... 0.99
+    const double d = 0.01 * i * kR;
     const GhostSet s = ghosts_for(flat_wall(), {0.0, d}, kR, 0.1);
     const double exact = segment_area(kR, d);
     EXPECT_NEAR(s.area() / exact, 1.0, 1e-12) << d;
@@ -168,7 +169,8 @@ TEST(GhostFlatWall, RandomCutsAndRotationsKeepTheArea) {
   double worst = 0.0;
   int n_segs = 0, n_runs = 0;
   for (double angle : {0.0, kPi / 6.0, 0.5 * kPi, kPi, -2.0}) {
-    for (double f = 0.01; f < 0.995; f += 0.049) {
+    for (int i = 0; i <= 20; ++i) {  // f = 0.01 ... 0.99
+      const double f = 0.01 + 0.049 * i;
       const auto wall = random_wall(kL, 0.3 * kDx, 3.0 * kDx, rng);
       const Vec2 offset{shift(rng), shift(rng)};
       const Vec2 xi = rotate({0.37, f * kR}, angle) + offset;
@@ -381,6 +383,7 @@ TEST(GhostScenes, RandomOverlappingBodies) {
       const double r = (0.1 + 0.4 * u(rng)) * kR;
       const int n = 3 + static_cast<int>(u(rng) * 4);
       std::vector<Vec2> v;
+      v.reserve(static_cast<std::size_t>(n));
       const double a0 = 2.0 * kPi * u(rng);
       for (int k = 0; k < n; ++k) v.push_back(c + r * unit_at(a0 + 2.0 * kPi * k / n));
       scene = joined({scene, polyline(v, 0, true)});
