@@ -205,7 +205,7 @@ inline constexpr int kPrevEdge[3] = {2, 0, 1};
 // x_i, and the third edge is split, along that line, into two mirror images. Any median halves
 // the area, so the depth and stack bounds above hold whichever edge it is.
 // Inlined always: called out of line, its children went through memory and were read back at
-// once, the store-forwarding stall subdivide() avoids (30 % of the ghosts' time, bench_ghost).
+// once, the store-forwarding stall subdivide() avoids (bench_ghost's flat wall took 32 % longer).
 [[gnu::always_inline]] inline void split_triangle(const Subarea& t, Vec2 xi, Subarea& c1,
                                                   Subarea& c2) {
   const double len[3] = {norm2(t.b - t.a), norm2(t.c - t.b), norm2(t.a - t.c)};
