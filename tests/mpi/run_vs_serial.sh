@@ -4,8 +4,8 @@
 # quantity's largest value). Left out: the momentum residual, itself round-off, and the total
 # momentum, a sum that cancels to about 1e-17 of sum m |v| here (Taylor-Green is symmetric),
 # which the particle velocities in the fields bound instead. Still water
-# stops at 0.005 s, before the ghost ties that turn summation order into jumps
-# (tests/mpi/test_mpi_fluid.cpp).
+# stops at 0.005 s: before ties were decided by the geometry, the ghost geometry's ties
+# turned summation order into jumps after that (tests/mpi/test_mpi_fluid.cpp).
 # usage: run_vs_serial.sh GHOSTFSI_EXE SOURCE_DIR MPIEXEC NP
 set -euo pipefail
 exe=$1 src=$2 mpiexec=$3 np=$4

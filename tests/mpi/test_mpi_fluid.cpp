@@ -9,14 +9,15 @@
 // bounds below are round-off that has grown linearly over the steps (1e-12 relative for a few
 // hundred steps, with a measured 4e-16).
 //
-// The ghost walls add something else: the ghost geometry has discrete branches (a subarea is
-// split while it is above A_cr, a ghost counts while it is inside the support), and on the
-// lattice of still water some are met with ties, so an ulp decides how many ghosts a particle
-// gets. The serial solver itself then departs from itself by 1e-4 m/s when only its
-// particles' initial order is changed (measured 18 Dec: 1e-15 dx at 0.005 s, then 1.6e-7 dx
-// and 2.9e-5 m/s at 0.0075 s, 1.5e-4 m/s at 0.015 s). Still water is therefore compared
-// strictly up to 0.005 s, before the first such event, and after 0.3 s against the serial
-// solver's own sensitivity measured here.
+// The ghost walls used to add something else: the ghost geometry has discrete branches, and on
+// the lattice of still water some were met with ties (two equal diagonals, two equal longest
+// edges), so an ulp decided how a particle's subarea was cut. The serial solver then departed
+// from itself by 1e-4 m/s when only its particles' initial order was changed (measured 18 Dec:
+// 1e-15 dx at 0.005 s, then 1.6e-7 dx and 2.9e-5 m/s at 0.0075 s, 1.5e-4 m/s at 0.015 s).
+// Since the ties are decided by the geometry (session 22, src/boundary/GHOST_NOTES.md, "Ties")
+// it stays within 4e-14 m/s of itself to 0.3 s, and so does the decomposition: still water is
+// compared to round-off at 0.005 s and at 0.3 s, the latter beside the serial solver's own
+// order sensitivity.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -138,19 +139,22 @@ void expect_round_off(const Differences& d) {
   EXPECT_LE(d.density, 1e-14);
 }
 
-TEST(MpiFluid, StillWaterMatchesSerialToRoundOffBeforeAGhostTie) {
+TEST(MpiFluid, StillWaterMatchesSerialToRoundOff) {
   const Case c = repo_case("cases/still_water.toml", {"time.t_end=0.005"});
   expect_round_off(compare_with_serial(c, "still water to 0.005 s"));
 }
 
+// 769 steps: round-off grows, so the bound is the serial solver's own difference when its
+// particles come in reverse order, which must be there (not zero) and be round-off. Measured
+// (session 22, np 2): 3.8e-14 dx and 4.8e-14 m/s decomposed, 3.1e-14 dx and 3.9e-14 m/s
+// reversed, 3e-12 of the largest speed; with the ties of before it was 1e-4 m/s, 1e-2 of it.
 TEST(MpiFluid, StillWaterStaysWithinTheSerialSolversOwnOrderSensitivity) {
   const Case c = repo_case("cases/still_water.toml", {"time.t_end=0.3"});
   const Differences d = compare_with_serial(c, "still water to 0.3 s");
   if (!world().is_root()) return;
   const Differences self = serial_order_sensitivity(c);
-  EXPECT_GT(self.velocity, 1e-6);  // the sensitivity the bound rests on is there
-  // One sample of that sensitivity, so a margin: np 2 and 3 came to 0.73 and 0.37 times its
-  // velocity difference and 3.0 and 1.6 times its position difference.
+  EXPECT_GT(self.velocity, 0.0);                 // the order does change the sums
+  EXPECT_LE(self.velocity, 1e-10 * self.v_max);  // and only at round-off: no tie amplifies it
   EXPECT_LE(d.velocity, 5.0 * self.velocity);
   EXPECT_LE(d.position, 5.0 * self.position);
 }
