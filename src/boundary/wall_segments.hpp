@@ -25,7 +25,7 @@ class WallSegments {
   // as one piece (kernels::on_one_straight_run); a deformable body's never do, since its
   // segments are parallel only until it bends.
   void update(const fem::Structure& st, const std::vector<Slip>& slip_of_body,
-              bool join_rigid_runs = false);
+              bool join_rigid_runs);
   // Bins the segments into the grid's cells. The segments of fixed bodies are binned at the
   // first call only; later calls re-bin the moving ones (deformable or with a prescribed
   // motion), so a step pays for what moves.

@@ -164,7 +164,7 @@ void Simulation::setup_walls() {
     slip_of_body_[structure_->body_index(name)] = boundary::Slip::free_slip;
   }
   walls_move_ = structure_->moves();
-  walls_.update(*structure_, slip_of_body_, join_runs());
+  walls_.update(*structure_, slip_of_body_, case_.boundary.join_straight_runs);
   walls_.bin(grid_);  // static walls are binned once, here
   check_wall_density();
   ghost_settings_.area_ratio = case_.boundary.ghost_area_ratio;
@@ -481,7 +481,7 @@ void Simulation::step() {
     }
     if (has_walls_ && walls_move_) {
       const ScopedPass pass(timers_, PassTimers::neighbour_search);
-      walls_.update(*structure_, slip_of_body_, join_runs());
+      walls_.update(*structure_, slip_of_body_, case_.boundary.join_straight_runs);
       walls_.bin(grid_);
       check_wall_density();
     }

@@ -143,9 +143,6 @@ class Simulation {
   bool has_walls_ = false;
   bool walls_move_ = false;
   bool mirror_walls_ = false;  // boundary.method = "mirror": mirror_pass instead of ghost_pass
-  [[nodiscard]] bool join_runs() const {  // boundary.join_straight_runs, for WallSegments::update
-    return case_.boundary.join_straight_runs;
-  }
   std::vector<boundary::Slip> slip_of_body_;
   boundary::OpenBoundaries open_;
   boundary::WallSegments walls_;
