@@ -10,6 +10,7 @@
 #include "case/reader.hpp"
 #include "fem/structure_case.hpp"
 #include "geometry/naca.hpp"
+#include "ghostfsi/kernels/lattice_spectrum.hpp"
 #include "ghostfsi/kernels/time_step.hpp"
 #include "ghostfsi/kernels/wcsph.hpp"
 #include "sph/kernel_dispatch.hpp"
@@ -181,6 +182,42 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   if (d.periodic_x) check_tiles(lx, "x");
   if (d.periodic_y) check_tiles(ly, "y");
   return f;
+}
+
+// The CFL numbers must keep the particle lattice's fastest sound and shear waves inside the
+// time integrator's stable range (kernels/time_step.hpp): the acoustic step C h / c gives the
+// fastest sound wave omega_max dt = C h max|S|, the viscous step C h^2 / nu gives the fastest
+// shear wave lambda_max dt = C h^2 max L (kernels/lattice_spectrum.hpp).
+void check_cfl_stability(const Table& root, const Case& c) {
+  const FluidSpec& f = c.fluid;
+  const double h = f.h();
+  const kernels::LatticeRates rates = sph::with_kernel(
+      f.kernel, h, [&](const auto& k) { return kernels::lattice_rates(k, f.dx, 0.01 * h * h); });
+  const Table t = root.required_table("time", "end time and time-step control");
+  const char* kernel = sph::kernel_name(f.kernel);
+  const double acoustic_max = kernels::kAcousticStepBound / (h * rates.acoustic);
+  if (c.time.cfl_acoustic > acoustic_max) {
+    t.fail("cfl_acoustic",
+           fmt::format("{:.4g} is beyond the stable step: with the {} kernel at h/dx = {:.4g} the "
+                       "particle lattice's fastest sound wave (omega = {:.4g} c/h) would take "
+                       "omega dt = {:.3g} per step, and the time integrator allows {:.3g} (its "
+                       "stable range less a margin for disorder and walls); use at most {:.3g}",
+                       c.time.cfl_acoustic, kernel, f.h_over_dx, h * rates.acoustic,
+                       c.time.cfl_acoustic * h * rates.acoustic, kernels::kAcousticStepBound,
+                       acoustic_max));
+  }
+  const double viscous_max = kernels::kViscousStepBound / (h * h * rates.viscous);
+  if (f.nu > 0.0 && c.time.cfl_viscous > viscous_max) {
+    t.fail("cfl_viscous",
+           fmt::format("{:.4g} is beyond the stable step: with the {} kernel at h/dx = {:.4g} the "
+                       "viscous term (9) damps the particle lattice's fastest shear wave at "
+                       "lambda = {:.4g} nu/h^2, which would take lambda dt = {:.3g} per step, and "
+                       "the time integrator allows {:.3g} (its stable range less a margin for "
+                       "disorder and walls); use at most {:.3g}",
+                       c.time.cfl_viscous, kernel, f.h_over_dx, h * h * rates.viscous,
+                       c.time.cfl_viscous * h * h * rates.viscous, kernels::kViscousStepBound,
+                       viscous_max));
+  }
 }
 
 TimeSpec parse_time(const Table& root) {
@@ -659,6 +696,7 @@ Case load_case(const CaseDocument& doc) {
   }
 
   doc.reject_unread_keys();  // a typo is the likeliest cause of any later complaint
+  if (c.has_fluid) check_cfl_stability(root, c);
   // A user-forced step must be stable for the initial state (largest initial speed, body force).
   if (c.time.dt_fixed && c.has_fluid) {
     double v0 = 0.0;

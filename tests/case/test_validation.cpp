@@ -129,6 +129,28 @@ TEST(CaseValidation, HydrostaticDensityFilterNeedsAFilterAndAHeldBodyForce) {
   EXPECT_EQ(error_of(base, {key, every, gravity, "domain.periodic_y=false"}), "");
 }
 
+// A CFL number that puts the particle lattice's fastest sound or shear wave outside the time
+// integrator's stable range is refused, with the largest stable value for the scene's kernel:
+// the cubic spline at h/dx = 1.3 allows 0.654 (acoustic) and 0.150 (viscous), the quintic at
+// h/dx = 0.9 0.813 (acoustic). Measured: still water goes unstable at 0.7 with the cubic and
+// between 0.8 and 0.9 with the quintic, Poiseuille flow at 0.16 (kernels/time_step.hpp).
+TEST(CaseValidation, CflBeyondTheStableStepIsRefused) {
+  const auto acoustic = error_of(
+      ghostfsi::testing::replace_once(base, "t_end = 0.1", "t_end = 0.1\ncfl_acoustic = 0.7"));
+  EXPECT_NE(acoustic.find("box.toml:"), std::string::npos) << acoustic;
+  EXPECT_NE(acoustic.find("time.cfl_acoustic"), std::string::npos) << acoustic;
+  EXPECT_NE(acoustic.find("use at most 0.654"), std::string::npos) << acoustic;
+  EXPECT_EQ(error_of(base, {"time.cfl_acoustic=0.65"}), "");
+  EXPECT_EQ(error_of(base, {"time.cfl_acoustic=0.8", "fluid.kernel=\"quintic_spline\"",
+                            "fluid.h_over_dx=0.9"}),
+            "");
+  const auto viscous = error_of(base, {"time.cfl_viscous=0.16"});
+  EXPECT_NE(viscous.find("time.cfl_viscous"), std::string::npos) << viscous;
+  EXPECT_NE(viscous.find("use at most 0.15"), std::string::npos) << viscous;
+  // Without viscosity there is no viscous step to bound.
+  EXPECT_EQ(error_of(base, {"time.cfl_viscous=0.16", "fluid.nu=0.0"}), "");
+}
+
 // Choosing a displacement that is switched off would silently do nothing: it is refused.
 TEST(CaseValidation, DeltaPlusDisplacementNeedsABeta) {
   const auto e = error_of(base, {"fluid.shifting=\"delta_plus\""});
