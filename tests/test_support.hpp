@@ -15,6 +15,17 @@
 
 namespace ghostfsi::testing {
 
+// Kinetic plus acoustic energy of a small perturbation of rest at density rho0 and sound speed
+// c: sum m (|v|^2 + c^2 (rho - rho0)^2 / rho0^2) / 2, J per unit depth.
+inline double acoustic_energy(const sph::FluidState& f, double rho0, double c) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double d = f.rho[i] - rho0;
+    e += 0.5 * f.m[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + c * c * d * d / (rho0 * rho0));
+  }
+  return e;
+}
+
 // The repository's Taylor-Green case with overrides, e.g. {"fluid.dx=0.02"}.
 inline Case taylor_green_case(const std::vector<std::string>& overrides) {
   return load_case_file(std::string(GHOSTFSI_SOURCE_DIR) + "/cases/taylor_green.toml", overrides);

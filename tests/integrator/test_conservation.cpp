@@ -49,7 +49,7 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitForBit) {
 // extrapolated rate damps it (Simulation::evaluate_rates).
 TEST(Conservation, ShortSoundWaveDoesNotGrowWithoutDamping) {
   // rho0 and c0 are set here, not taken from the case file, because the energy below uses them.
-  const double rho0 = 1.0, c0 = 10.0, c2 = c0 * c0, k = 2.0 * M_PI * 12.0;  // 12 waves in 1 m
+  const double rho0 = 1.0, c0 = 10.0, k = 2.0 * M_PI * 12.0;  // 12 waves in 1 m
   Simulation sim(ghostfsi::testing::taylor_green_case(
       {"fluid.dx=0.02", "fluid.nu=1e-9", "fluid.alpha_pi=0", "fluid.density_filter_every=0",
        "fluid.shifting_beta=0", "time.t_end=100", "fluid.rho0=1.0", "fluid.c0=10.0"}));
@@ -59,14 +59,7 @@ TEST(Conservation, ShortSoundWaveDoesNotGrowWithoutDamping) {
     f.vx[i] = f.vy[i] = f.ax[i] = f.ay[i] = f.drho[i] = f.drho_prev[i] = 0.0;
     f.rho[i] = rho0 * (1.0 + 1e-4 * std::sin(k * f.x[i]));
   }
-  const auto energy = [&] {
-    double e = 0.0;
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const double d = f.rho[i] - rho0;
-      e += 0.5 * f.m[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + c2 * d * d / (rho0 * rho0));
-    }
-    return e;
-  };
+  const auto energy = [&] { return ghostfsi::testing::acoustic_energy(f, rho0, c0); };
   for (int s = 0; s < 20; ++s) sim.step();
   const double e0 = energy();
   for (int s = 0; s < 1000; ++s) sim.step();

@@ -77,14 +77,8 @@ double energy_gain(const std::vector<std::string>& keys, double rate_dt,
   sim.initialise();
   auto& f = sim.fluid();
   start(f);
-  const double rho0 = c.fluid.rho0, c2 = c.fluid.c0 * c.fluid.c0;
   const auto energy = [&] {
-    double e = 0.0;
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const double d = f.rho[i] - rho0;
-      e += 0.5 * f.m[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + c2 * d * d / (rho0 * rho0));
-    }
-    return e;
+    return ghostfsi::testing::acoustic_energy(f, c.fluid.rho0, c.fluid.c0);
   };
   for (int s = 0; s < 20; ++s) sim.step();
   const double e0 = energy();
