@@ -188,6 +188,12 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
 // time integrator's stable range (kernels/time_step.hpp): the acoustic step C h / c gives the
 // fastest sound wave omega_max dt = C h max|S|, the viscous step C h^2 / nu gives the fastest
 // shear wave lambda_max dt = C h^2 max L (kernels/lattice_spectrum.hpp).
+// x rounded down to three significant digits: the largest value a message may suggest.
+double floor_to_3_digits(double x) {
+  const double unit = std::pow(10.0, std::floor(std::log10(x)) - 2.0);
+  return std::floor(x / unit) * unit;
+}
+
 void check_cfl_stability(const Table& root, const Case& c) {
   const FluidSpec& f = c.fluid;
   const double h = f.h();
@@ -204,7 +210,7 @@ void check_cfl_stability(const Table& root, const Case& c) {
                        "stable range less a margin for disorder and walls); use at most {:.3g}",
                        c.time.cfl_acoustic, kernel, f.h_over_dx, h * rates.acoustic,
                        c.time.cfl_acoustic * h * rates.acoustic, kernels::kAcousticStepBound,
-                       acoustic_max));
+                       floor_to_3_digits(acoustic_max)));
   }
   const double viscous_max = kernels::kViscousStepBound / (h * h * rates.viscous);
   if (f.nu > 0.0 && c.time.cfl_viscous > viscous_max) {
@@ -216,7 +222,7 @@ void check_cfl_stability(const Table& root, const Case& c) {
                        "disorder and walls); use at most {:.3g}",
                        c.time.cfl_viscous, kernel, f.h_over_dx, h * h * rates.viscous,
                        c.time.cfl_viscous * h * h * rates.viscous, kernels::kViscousStepBound,
-                       viscous_max));
+                       floor_to_3_digits(viscous_max)));
   }
 }
 

@@ -131,15 +131,15 @@ TEST(CaseValidation, HydrostaticDensityFilterNeedsAFilterAndAHeldBodyForce) {
 
 // A CFL number that puts the particle lattice's fastest sound or shear wave outside the time
 // integrator's stable range is refused, with the largest stable value for the scene's kernel:
-// the cubic spline at h/dx = 1.3 allows 0.654 (acoustic) and 0.150 (viscous), the quintic at
-// h/dx = 0.9 0.813 (acoustic). Measured: still water goes unstable at 0.7 with the cubic and
+// the cubic spline at h/dx = 1.3 allows 0.653 (acoustic) and 0.150 (viscous), the quintic at
+// h/dx = 0.9 0.812 (acoustic). Measured: still water goes unstable at 0.7 with the cubic and
 // between 0.8 and 0.9 with the quintic, Poiseuille flow at 0.16 (kernels/time_step.hpp).
 TEST(CaseValidation, CflBeyondTheStableStepIsRefused) {
   const auto acoustic = error_of(
       ghostfsi::testing::replace_once(base, "t_end = 0.1", "t_end = 0.1\ncfl_acoustic = 0.7"));
   EXPECT_NE(acoustic.find("box.toml:"), std::string::npos) << acoustic;
   EXPECT_NE(acoustic.find("time.cfl_acoustic"), std::string::npos) << acoustic;
-  EXPECT_NE(acoustic.find("use at most 0.654"), std::string::npos) << acoustic;
+  EXPECT_NE(acoustic.find("use at most 0.653"), std::string::npos) << acoustic;
   EXPECT_EQ(error_of(base, {"time.cfl_acoustic=0.65"}), "");
   EXPECT_EQ(error_of(base, {"time.cfl_acoustic=0.8", "fluid.kernel=\"quintic_spline\"",
                             "fluid.h_over_dx=0.9"}),
