@@ -396,7 +396,7 @@ std::array<double, 2> Table::vec2_or(std::string_view key, std::array<double, 2>
 
 std::string Table::choice(std::string_view key, std::string_view fallback,
                           const std::vector<std::string>& allowed, std::string_view what) const {
-  const std::string v = fallback.empty() ? string(key, what) : string_or(key, fallback, what);
+  std::string v = fallback.empty() ? string(key, what) : string_or(key, fallback, what);
   if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";

@@ -13,8 +13,8 @@
 
 namespace ghostfsi {
 
-ProbeRecorder::ProbeRecorder(const Case& c, std::filesystem::path out_dir)
-    : case_(c), probes_(c.probes), file_(std::move(out_dir) / "probes.csv") {
+ProbeRecorder::ProbeRecorder(const Case& c, const std::filesystem::path& out_dir)
+    : case_(c), probes_(c.probes), file_(out_dir / "probes.csv") {
   columns_ = {"t", "step", "kinetic_energy", "momentum_x", "momentum_y"};
   for (const auto& p : probes_) {
     if (p.body.empty()) {

@@ -14,7 +14,7 @@ class Simulation;
 
 class ProbeRecorder {
  public:
-  ProbeRecorder(const Case& c, std::filesystem::path out_dir);
+  ProbeRecorder(const Case& c, const std::filesystem::path& out_dir);
   void sample(const Simulation& sim);
   void resume(std::vector<double> rows) { rows_ = std::move(rows); }
   [[nodiscard]] const std::vector<double>& rows() const { return rows_; }
