@@ -13,6 +13,7 @@
 #include "ghostfsi/kernels/lattice_spectrum.hpp"
 #include "ghostfsi/kernels/time_step.hpp"
 #include "ghostfsi/kernels/wcsph.hpp"
+#include "sph/fluid_model.hpp"
 #include "sph/kernel_dispatch.hpp"
 
 namespace ghostfsi {
@@ -196,9 +197,10 @@ double floor_to_3_digits(double x) {
 
 void check_cfl_stability(const Table& root, const Case& c) {
   const FluidSpec& f = c.fluid;
-  const double h = f.h();
+  const sph::FluidModel model = sph::make_fluid_model(f);  // eta^2 of (9) as the passes take it
+  const double h = model.h;
   const kernels::LatticeRates rates = sph::with_kernel(
-      f.kernel, h, [&](const auto& k) { return kernels::lattice_rates(k, f.dx, 0.01 * h * h); });
+      f.kernel, h, [&](const auto& k) { return kernels::lattice_rates(k, f.dx, model.eta2); });
   const Table t = root.required_table("time", "end time and time-step control");
   const char* kernel = sph::kernel_name(f.kernel);
   const double acoustic_max = kernels::kAcousticStepBound / (h * rates.acoustic);
