@@ -185,16 +185,16 @@ FluidSpec parse_fluid(const Table& root, const DomainSpec& d) {
   return f;
 }
 
-// The CFL numbers must keep the particle lattice's fastest sound and shear waves inside the
-// time integrator's stable range (kernels/time_step.hpp): the acoustic step C h / c gives the
-// fastest sound wave omega_max dt = C h max|S|, the viscous step C h^2 / nu gives the fastest
-// shear wave lambda_max dt = C h^2 max L (kernels/lattice_spectrum.hpp).
 // x rounded down to three significant digits: the largest value a message may suggest.
 double floor_to_3_digits(double x) {
   const double unit = std::pow(10.0, std::floor(std::log10(x)) - 2.0);
   return std::floor(x / unit) * unit;
 }
 
+// The CFL numbers must keep the particle lattice's fastest sound and shear waves inside the
+// time integrator's stable range (kernels/time_step.hpp): the acoustic step C h / c gives the
+// fastest sound wave omega_max dt = C h max|S|, the viscous step C h^2 / nu gives the fastest
+// shear wave lambda_max dt = C h^2 max L (kernels/lattice_spectrum.hpp).
 void check_cfl_stability(const Table& root, const Case& c) {
   const FluidSpec& f = c.fluid;
   const sph::FluidModel model = sph::make_fluid_model(f);  // eta^2 of (9) as the passes take it
