@@ -1035,6 +1035,13 @@ void Simulation::add_analysis(io::Summary& s) const {
     s.set("kinetic_energy_error", std::abs(ke - ke_exact) / ke_exact);
     s.set("kinetic_energy", ke);
     s.set("kinetic_energy_exact", ke_exact);
+    // The viscosity whose analytic decay would remove the energy the particles lost: the scheme's
+    // own dissipation (the pressure term's noise, the displacement, the filter) reads as its
+    // excess over 1, comparable across Reynolds numbers where the energy error is not.
+    if (tg.nu > 0.0 && t_ > 0.0 && ke > 0.0) {
+      s.set("effective_viscosity_ratio",
+            std::log(kinetic_energy_0_ / ke) / (4.0 * tg.k * tg.k * tg.nu * t_));
+    }
   }
 }
 

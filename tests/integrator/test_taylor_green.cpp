@@ -1,6 +1,10 @@
 // Regression of the Taylor-Green vortex at 50 x 50 particles against the analytic decay.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "../test_support.hpp"
 #include "integrator/simulation.hpp"
 #include "io/summary.hpp"
@@ -29,6 +33,30 @@ TEST(TaylorGreen, FiftySquaredStaysWithinItsDiscretisationError) {
   RecordProperty("velocity_l2_error", std::to_string(l2));
   EXPECT_LT(ke, kinetic_energy_bound);
   EXPECT_LT(l2, velocity_l2_bound);
+}
+
+double effective_viscosity_ratio(const std::vector<std::string>& overrides) {
+  ghostfsi::Simulation sim(ghostfsi::testing::taylor_green_case(overrides));
+  sim.initialise();
+  while (!sim.finished()) sim.step();
+  ghostfsi::io::Summary s;
+  sim.add_analysis(s);
+  return std::get<double>(*s.find("effective_viscosity_ratio"));
+}
+
+// At Re = 1000 on 50^2 particles (U dx / nu = 20) the sum of (7) dissipates through the noise of
+// its pressure pairs: this commit measures nu_eff / nu = 1.373 with the sum and 1.096 with the
+// difference, the density correction every 20 steps (1.254 and 0.996 at 100^2, README "At
+// Re = 1000"). The test asks for the difference's advantage to stay above 0.1 of nu, under half
+// the measured 0.28, and for the difference to stay within 20 % of the physical viscosity.
+TEST(TaylorGreen, AtReThousandTheDifferenceFormDissipatesLessThanTheSum) {
+  const double sum = effective_viscosity_ratio({"fluid.dx=0.02", "fluid.nu=0.001"});
+  const double difference = effective_viscosity_ratio(
+      {"fluid.dx=0.02", "fluid.nu=0.001", "fluid.pressure_term=\"difference\""});
+  RecordProperty("sum", std::to_string(sum));
+  RecordProperty("difference", std::to_string(difference));
+  EXPECT_GT(sum - difference, 0.1);
+  EXPECT_LT(std::abs(difference - 1.0), 0.2);
 }
 
 }  // namespace
