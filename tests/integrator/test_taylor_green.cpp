@@ -20,13 +20,19 @@ namespace {
 constexpr double kinetic_energy_bound = 0.03;
 constexpr double velocity_l2_bound = 0.02;
 
-TEST(TaylorGreen, FiftySquaredStaysWithinItsDiscretisationError) {
-  ghostfsi::Simulation sim(ghostfsi::testing::taylor_green_case({"fluid.dx=0.02"}));
+// The case with `overrides`, run to its end; its analysis.
+ghostfsi::io::Summary run_to_end(const std::vector<std::string>& overrides) {
+  ghostfsi::Simulation sim(ghostfsi::testing::taylor_green_case(overrides));
   sim.initialise();
   while (!sim.finished()) sim.step();
   EXPECT_DOUBLE_EQ(sim.time(), 1.0);
   ghostfsi::io::Summary s;
   sim.add_analysis(s);
+  return s;
+}
+
+TEST(TaylorGreen, FiftySquaredStaysWithinItsDiscretisationError) {
+  const ghostfsi::io::Summary s = run_to_end({"fluid.dx=0.02"});
   const double ke = std::get<double>(*s.find("kinetic_energy_error"));
   const double l2 = std::get<double>(*s.find("velocity_l2_error"));
   RecordProperty("kinetic_energy_error", std::to_string(ke));
@@ -36,19 +42,15 @@ TEST(TaylorGreen, FiftySquaredStaysWithinItsDiscretisationError) {
 }
 
 double effective_viscosity_ratio(const std::vector<std::string>& overrides) {
-  ghostfsi::Simulation sim(ghostfsi::testing::taylor_green_case(overrides));
-  sim.initialise();
-  while (!sim.finished()) sim.step();
-  ghostfsi::io::Summary s;
-  sim.add_analysis(s);
-  return std::get<double>(*s.find("effective_viscosity_ratio"));
+  return std::get<double>(*run_to_end(overrides).find("effective_viscosity_ratio"));
 }
 
-// At Re = 1000 on 50^2 particles (U dx / nu = 20) the sum of (7) dissipates through the noise of
-// its pressure pairs: this commit measures nu_eff / nu = 1.373 with the sum and 1.096 with the
-// difference, the density correction every 20 steps (1.254 and 0.996 at 100^2, README "At
-// Re = 1000"). The test asks for the difference's advantage to stay above 0.1 of nu, under half
-// the measured 0.28, and for the difference to stay within 20 % of the physical viscosity.
+// At Re = 1000 on 50^2 particles (U dx / nu = 20) the sum of (7) dissipates more than the
+// viscosity (README, "At Re = 1000": the displacement takes the background pressure away and
+// the vortex cores go tensile). This commit measures nu_eff / nu = 1.373 with the sum and 1.096
+// with the difference, the density correction every 20 steps (1.254 and 0.996 at 100^2). The
+// test asks for the difference's advantage to stay above 0.1 of nu, under half the measured
+// 0.28, and for the difference to stay within 20 % of the physical viscosity.
 TEST(TaylorGreen, AtReThousandTheDifferenceFormDissipatesLessThanTheSum) {
   const double sum = effective_viscosity_ratio({"fluid.dx=0.02", "fluid.nu=0.001"});
   const double difference = effective_viscosity_ratio(
