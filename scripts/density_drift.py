@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""How far the density of (6) has drifted from the particles' own arrangement, frame by frame.
+
+Usage: scripts/density_drift.py RUN_DIR --dx DX [--h-over-dx 1.3] [--rho0 R] [--frames N]
+                                [--bins X0,X1,X2,...] [--periodic LX,LY]
+
+For each fluid particle (zone 0) whose support is full, it compares the density the run carries,
+rho_i from the continuity equation (6), with the kernel sum sum_j m_j W_ij of the cubic spline at
+h = h_over_dx dx, m = rho0 dx^2 (the lattice mass). "Full" means a Shepard sum sum_j m_j / rho_j
+W_ij of at least 0.97, which leaves out particles near a wall or a free surface, whose sums the
+ghosts or nothing would complete. It prints the mean and spread of (rho_i - sum_j m_j W_ij) / rho0
+over all of them, or in the x bins given, and the mean pressure. Without the displacement (12)
+the two agree to a few 1e-4; README, "At Re = 1000", has what (12) does to them. --periodic wraps
+the distances for a periodic box of that size.
+"""
+import argparse
+import glob
+import os
+import sys
+
+try:
+    import h5py
+    import numpy as np
+except ImportError as e:  # plain python3 on Debian lacks them
+    sys.exit(f"density_drift.py: {e}; run it with /usr/bin/python3 (python3-numpy, python3-h5py)")
+
+
+def cubic_spline(r, h):
+    q = r / h
+    w = np.where(q < 1.0, 1.0 - 1.5 * q * q + 0.75 * q**3, np.where(q < 2.0, 0.25 * (2.0 - q) ** 3, 0.0))
+    return 10.0 / (7.0 * np.pi * h * h) * w
+
+
+def sums(xy, rho, mass, h, periodic, chunk=400):
+    """Kernel sum and Shepard sum at every particle, neighbours sought in a band of x."""
+    n = len(xy)
+    ks, shepard = np.zeros(n), np.zeros(n)
+    support = 2.0 * h
+    order = np.argsort(xy[:, 0])
+    xs = xy[order, 0]
+    for a in range(0, n, chunk):
+        i = np.arange(a, min(a + chunk, n))
+        if periodic is None:
+            lo = np.searchsorted(xs, xy[i, 0].min() - support)
+            hi = np.searchsorted(xs, xy[i, 0].max() + support)
+            j = order[lo:hi]
+        else:
+            j = np.arange(n)
+        d = xy[i, None, :] - xy[None, j, :]
+        if periodic is not None:
+            d -= np.round(d / periodic) * periodic
+        w = cubic_spline(np.sqrt((d**2).sum(-1)), h)
+        ks[i] = mass * w.sum(1)
+        shepard[i] = (w * (mass / rho[j])).sum(1)
+    return ks, shepard
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--dx", type=float, required=True, help="the case's initial spacing, m")
+    ap.add_argument("--h-over-dx", type=float, default=1.3)
+    ap.add_argument("--rho0", type=float, default=1000.0, help="kg/m^3")
+    ap.add_argument("--frames", type=int, default=1, help="the last N frames")
+    ap.add_argument("--bins", default=None, help="x edges, m, comma-separated")
+    ap.add_argument("--periodic", default=None, help="LX,LY of a periodic box, m")
+    a = ap.parse_args()
+    frames = sorted(glob.glob(os.path.join(a.run_dir, "fields", "frame_*.h5")))
+    if not frames:
+        sys.exit(f"density_drift.py: no frames in {a.run_dir}/fields")
+    h = a.h_over_dx * a.dx
+    mass = a.rho0 * a.dx * a.dx
+    periodic = None if a.periodic is None else np.array([float(v) for v in a.periodic.split(",")])
+    edges = None if a.bins is None else [float(v) for v in a.bins.split(",")]
+    for path in frames[-a.frames:]:
+        with h5py.File(path, "r") as f:
+            fluid = f["zone"][:] == 0
+            xy, rho, p = f["xy"][:][fluid], f["rho"][:][fluid], f["p"][:][fluid]
+            t = f.attrs.get("time", float("nan"))
+        ks, shepard = sums(xy, rho, mass, h, periodic)
+        full = shepard >= 0.97
+        drift = (rho - ks) / a.rho0
+        print(f"{os.path.basename(path)}  t = {t:.4g} s  {full.sum()} of {len(xy)} particles with a full support")
+        ranges = [(-np.inf, np.inf)] if edges is None else list(zip(edges[:-1], edges[1:]))
+        for x0, x1 in ranges:
+            s = full & (xy[:, 0] >= x0) & (xy[:, 0] < x1)
+            if not s.any():
+                continue
+            print(f"  x {x0:g} to {x1:g} m: {s.sum():6d} particles, (rho - sum m W)/rho0 mean {drift[s].mean():+.5f}"
+                  f" std {drift[s].std():.5f}, mean p {p[s].mean():.4g} Pa")
+
+
+if __name__ == "__main__":
+    main()
