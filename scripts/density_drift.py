@@ -3,11 +3,12 @@
 
 Usage: scripts/density_drift.py RUN_DIR --dx DX [--h-over-dx 1.3] [--rho0 R] [--frames N]
                                 [--bins X0,X1,X2,...] [--periodic LX,LY]
+       scripts/density_drift.py --self-test
 
 For each fluid particle (zone 0) whose support is full, it compares the density the run carries,
 rho_i from the continuity equation (6), with the kernel sum sum_j m_j W_ij of the cubic spline at
 h = h_over_dx dx, m = rho0 dx^2 (the lattice mass). "Full" means a Shepard sum sum_j m_j / rho_j
-W_ij of at least 0.97, which leaves out particles near a wall or a free surface, whose sums the
+W_ij of at least 0.95, which leaves out particles near a wall or a free surface, whose sums the
 ghosts or nothing would complete. It prints the mean and spread of (rho_i - sum_j m_j W_ij) / rho0
 over all of them, or in the x bins given, and the mean pressure. Without the displacement (12)
 the two agree to a few 1e-4; README, "At Re = 1000", has what (12) does to them. --periodic wraps
@@ -22,7 +23,9 @@ try:
     import h5py
     import numpy as np
 except ImportError as e:  # plain python3 on Debian lacks them
-    sys.exit(f"density_drift.py: {e}; run it with /usr/bin/python3 (python3-numpy, python3-h5py)")
+    print(f"density_drift.py: {e}; run it with /usr/bin/python3 (python3-numpy, python3-h5py)",
+          file=sys.stderr)
+    sys.exit(77 if "--self-test" in sys.argv else 1)
 
 
 def cubic_spline(r, h):
@@ -55,7 +58,33 @@ def sums(xy, rho, mass, h, periodic, chunk=400):
     return ks, shepard
 
 
+def self_test():
+    """A jittered periodic box whose densities are its kernel sums less 1 %, and an open cloud."""
+    rng = np.random.default_rng(3)
+    dx, h, n = 0.05, 0.065, 20
+    g = (np.arange(n) + 0.5) * dx
+    xy = np.stack(np.meshgrid(g, g), -1).reshape(-1, 2) + 0.2 * dx * (rng.random((n * n, 2)) - 0.5)
+    box = np.array([1.0, 1.0])
+    xy %= box
+    mass = dx * dx
+    ks, _ = sums(xy, np.ones(len(xy)), mass, h, box)
+    rho = ks - 0.01
+    ks2, shepard = sums(xy, rho, mass, h, box)
+    drift = rho - ks2
+    assert np.allclose(ks2, ks, rtol=0, atol=1e-14), "the kernel sum depends on the densities"
+    assert abs(drift.mean() + 0.01) < 1e-12 and drift.std() < 1e-12, drift
+    assert (shepard >= 0.95).all(), shepard.min()
+    # The same cloud without the wrap: its edge rows have a cut support and are left out.
+    _, shepard_open = sums(xy, rho, mass, h, None)
+    edge = (xy.min(1) < dx) | (xy.max(1) > 1.0 - dx)
+    assert (shepard_open[edge] < 0.95).all() and (shepard_open[~edge] >= 0.95).mean() > 0.9
+    print("density_drift.py self-test passed")
+
+
 def main():
+    if "--self-test" in sys.argv:
+        self_test()
+        return
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dir")
     ap.add_argument("--dx", type=float, required=True, help="the case's initial spacing, m")
@@ -78,7 +107,7 @@ def main():
             xy, rho, p = f["xy"][:][fluid], f["rho"][:][fluid], f["p"][:][fluid]
             t = f.attrs.get("time", float("nan"))
         ks, shepard = sums(xy, rho, mass, h, periodic)
-        full = shepard >= 0.97
+        full = shepard >= 0.95
         drift = (rho - ks) / a.rho0
         print(f"{os.path.basename(path)}  t = {t:.4g} s  {full.sum()} of {len(xy)} particles with a full support")
         ranges = [(-np.inf, np.inf)] if edges is None else list(zip(edges[:-1], edges[1:]))

@@ -44,4 +44,10 @@ if(GHOSTFSI_SYSTEM_PYTHON)
   add_test(NAME naca_mode_self_test
            COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/naca_mode.py --self-test)
   set_tests_properties(naca_mode_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 60)
+  # The continuity density against the kernel sum, on a box with a known offset.
+  add_test(NAME density_drift_self_test
+           COMMAND ${GHOSTFSI_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/density_drift.py
+                   --self-test)
+  set_tests_properties(density_drift_self_test PROPERTIES LABELS unit SKIP_RETURN_CODE 77
+                       TIMEOUT 60)
 endif()
