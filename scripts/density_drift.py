@@ -15,7 +15,6 @@ the two agree to a few 1e-4; README, "At Re = 1000", has what (12) does to them.
 the distances for a periodic box of that size.
 """
 import argparse
-import glob
 import os
 import sys
 
@@ -27,11 +26,12 @@ except ImportError as e:  # plain python3 on Debian lacks them
           file=sys.stderr)
     sys.exit(77 if "--self-test" in sys.argv else 1)
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from naca_plot import cubic_spline_w, frame_files  # noqa: E402  (the kernel and frames, once)
 
-def cubic_spline(r, h):
-    q = r / h
-    w = np.where(q < 1.0, 1.0 - 1.5 * q * q + 0.75 * q**3, np.where(q < 2.0, 0.25 * (2.0 - q) ** 3, 0.0))
-    return 10.0 / (7.0 * np.pi * h * h) * w
+# A Shepard sum this large is a support that no wall or free surface cuts; a 0.2 dx jitter of the
+# lattice keeps its particles above it (0.97 dropped 50 of the Taylor-Green box's 10 000).
+FULL_SUPPORT = 0.95
 
 
 def sums(xy, rho, mass, h, periodic, chunk=400):
@@ -52,7 +52,7 @@ def sums(xy, rho, mass, h, periodic, chunk=400):
         d = xy[i, None, :] - xy[None, j, :]
         if periodic is not None:
             d -= np.round(d / periodic) * periodic
-        w = cubic_spline(np.sqrt((d**2).sum(-1)), h)
+        w = cubic_spline_w(np.sqrt((d**2).sum(-1)), h)
         ks[i] = mass * w.sum(1)
         shepard[i] = (w * (mass / rho[j])).sum(1)
     return ks, shepard
@@ -73,11 +73,12 @@ def self_test():
     drift = rho - ks2
     assert np.allclose(ks2, ks, rtol=0, atol=1e-14), "the kernel sum depends on the densities"
     assert abs(drift.mean() + 0.01) < 1e-12 and drift.std() < 1e-12, drift
-    assert (shepard >= 0.95).all(), shepard.min()
+    assert (shepard >= FULL_SUPPORT).all(), shepard.min()
     # The same cloud without the wrap: its edge rows have a cut support and are left out.
     _, shepard_open = sums(xy, rho, mass, h, None)
     edge = (xy.min(1) < dx) | (xy.max(1) > 1.0 - dx)
-    assert (shepard_open[edge] < 0.95).all() and (shepard_open[~edge] >= 0.95).mean() > 0.9
+    assert (shepard_open[edge] < FULL_SUPPORT).all()
+    assert (shepard_open[~edge] >= FULL_SUPPORT).mean() > 0.9
     print("density_drift.py self-test passed")
 
 
@@ -94,7 +95,7 @@ def main():
     ap.add_argument("--bins", default=None, help="x edges, m, comma-separated")
     ap.add_argument("--periodic", default=None, help="LX,LY of a periodic box, m")
     a = ap.parse_args()
-    frames = sorted(glob.glob(os.path.join(a.run_dir, "fields", "frame_*.h5")))
+    frames = frame_files(a.run_dir)
     if not frames:
         sys.exit(f"density_drift.py: no frames in {a.run_dir}/fields")
     h = a.h_over_dx * a.dx
@@ -107,7 +108,7 @@ def main():
             xy, rho, p = f["xy"][:][fluid], f["rho"][:][fluid], f["p"][:][fluid]
             t = f.attrs.get("time", float("nan"))
         ks, shepard = sums(xy, rho, mass, h, periodic)
-        full = shepard >= 0.95
+        full = shepard >= FULL_SUPPORT
         drift = (rho - ks) / a.rho0
         print(f"{os.path.basename(path)}  t = {t:.4g} s  {full.sum()} of {len(xy)} particles with a full support")
         ranges = [(-np.inf, np.inf)] if edges is None else list(zip(edges[:-1], edges[1:]))
