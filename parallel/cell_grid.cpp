@@ -36,19 +36,6 @@ CellGrid::CellGrid(const GridSpec& spec) : spec_(spec) {
   halo_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
 }
 
-int CellGrid::cell_x(double x) const {
-  int i = static_cast<int>(std::floor((x - spec_.x_min) * inv_cx_));
-  // Round-off can put x = x_max into cell nx; that point belongs to the last cell.
-  if (i == nx_ && x <= spec_.x_max) i = nx_ - 1;
-  return i;
-}
-
-int CellGrid::cell_y(double y) const {
-  int j = static_cast<int>(std::floor((y - spec_.y_min) * inv_cy_));
-  if (j == ny_ && y <= spec_.y_max) j = ny_ - 1;
-  return j;
-}
-
 bool CellGrid::bin(const double* x, const double* y, std::size_t n, std::size_t n_owned) {
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
   cell_of_.resize(n);

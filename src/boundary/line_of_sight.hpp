@@ -27,13 +27,21 @@ GHOSTFSI_FORCE_INLINE bool crosses(kernels::Vec2 p, kernels::Vec2 q,
   return (d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0);
 }
 
-// The walls near particle i, gathered once per particle, then asked once per pair.
+// The walls near particle i, gathered once per particle, then asked once per pair. Only the
+// segments that WallSegments::mark_two_sided() found points on both sides of can cut a pair;
+// make() marks them for the points about to be passed over.
 struct WallSight {
   static constexpr bool active = true;
   static constexpr int kCapacity = WallSegments::kMaxAround;
   const WallSegments* walls;
   const parallel::CellGrid* grid;
   double reach;  // the support radius: no pair is longer
+
+  static WallSight make(const WallSegments* walls, const parallel::CellGrid* grid, const double* x,
+                        const double* y, double reach) {
+    walls->mark_two_sided(*grid, x, y, reach);
+    return {walls, grid, reach};
+  }
 
   struct Near {
     kernels::GhostSegment segs[kCapacity];
@@ -43,7 +51,8 @@ struct WallSight {
   bool gather(double x, double y, Near& near) const {
     near.n = 0;
     const int ix = grid->cell_x(x), iy = grid->cell_y(y);
-    if (!walls->near_wall(iy * grid->nx() + ix)) return true;
+    const int cell = iy * grid->nx() + ix;
+    if (!walls->near_wall(cell)) return true;
     const int m = walls->segments_around(*grid, ix, iy, near.segs, kCapacity);
     if (m < 0) return false;
     // A pair i-j with |x_j - x_i| < reach can only cross a segment that comes within reach of

@@ -1,6 +1,7 @@
 #include "boundary/wall_segments.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ghostfsi::boundary {
@@ -115,53 +116,95 @@ void WallSegments::bin(const parallel::CellGrid& grid) {
 bool WallSegments::gather(const parallel::CellGrid& grid, int ix, int iy, kernels::Vec2 xi,
                           double R, kernels::CandidateList& out) const {
   out.clear();
-  kernels::GhostSegment around[kMaxAround];
-  const int n = segments_around(grid, ix, iy, around, kMaxAround);
-  if (n < 0) return false;
-  for (int k = 0; k < n; ++k) {
-    if (kernels::is_candidate(around[k], xi, R) && !out.push(around[k])) return false;
-  }
-  return true;
+  // A segment whose bounding box lies a little beyond R is no candidate, whatever the round-off
+  // of is_candidate's distance: that box test spares most of the 3 x 3 cells' segments its
+  // square roots and division, and leaves the list as it was.
+  const double far2 = (1.0 + 1e-9) * (1.0 + 1e-9) * R * R;
+  return visit_segments_around(grid, ix, iy, [&](std::uint32_t k, kernels::Vec2 shift) {
+    const kernels::GhostSegment& s0 = segs_[k];
+    const kernels::Vec2 a = s0.a + shift, b = s0.b + shift;
+    const double ox = std::max({std::min(a.x, b.x) - xi.x, xi.x - std::max(a.x, b.x), 0.0});
+    const double oy = std::max({std::min(a.y, b.y) - xi.y, xi.y - std::max(a.y, b.y), 0.0});
+    if (ox * ox + oy * oy >= far2) return true;
+    kernels::GhostSegment s = s0;
+    s.a = a;
+    s.b = b;
+    return !kernels::is_candidate(s, xi, R) || out.push(s);
+  });
 }
 
 int WallSegments::segments_around(const parallel::CellGrid& grid, int ix, int iy,
                                   kernels::GhostSegment* out, int capacity) const {
-  parallel::CellGrid::ShiftedCell cells[9];
-  const int n = grid.neighbour_cells(ix, iy, cells);
-  int ci[9], cj[9];
-  for (int q = 0; q < n; ++q) {
-    ci[q] = cells[q].cell % grid.nx();
-    cj[q] = cells[q].cell / grid.nx();
-  }
   int count = 0;
-  for (int q = 0; q < n; ++q) {
-    const kernels::Vec2 shift{cells[q].shift_x, cells[q].shift_y};
-    const int cell = cells[q].cell;
-    // The fixed and the moving entries of the cell merged in increasing segment index.
-    std::uint32_t f = fixed_.start[cell], fe = fixed_.start[cell + 1];
-    std::uint32_t m = moving_.start[cell], me = moving_.start[cell + 1];
-    while (f < fe || m < me) {
-      const bool take_fixed = m == me || (f < fe && fixed_.items[f] < moving_.items[m]);
-      const std::uint32_t k = take_fixed ? fixed_.items[f++] : moving_.items[m++];
-      // A segment listed in several cells is taken from the first of them visited with the
-      // same periodic shift (the same copy): a test against its box, not against the list.
-      const CellBox& b = boxes_[k];
-      bool seen = false;
-      if (b.i0 != b.i1 || b.j0 != b.j1) {
-        for (int e = 0; e < q && !seen; ++e) {
-          seen = cells[e].shift_x == shift.x && cells[e].shift_y == shift.y && ci[e] >= b.i0 &&
-                 ci[e] <= b.i1 && cj[e] >= b.j0 && cj[e] <= b.j1;
-        }
+  const bool fits = visit_segments_around(grid, ix, iy, [&](std::uint32_t k, kernels::Vec2 shift) {
+    if (count == capacity) return false;
+    kernels::GhostSegment s = segs_[k];
+    s.a = s.a + shift;
+    s.b = s.b + shift;
+    out[count++] = s;
+    return true;
+  });
+  return fits ? count : -1;
+}
+
+void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* x, const double* y,
+                                  double reach) const {
+  const int nx = grid.nx(), ny = grid.ny();
+  const std::size_t ns = segs_.size();
+  two_sided_.resize(ns);
+  near_two_sided_.resize(static_cast<std::size_t>(nx) * ny);
+  const auto& g = grid.spec();
+  if (g.periodic_x || g.periodic_y) {
+    std::fill(two_sided_.begin(), two_sided_.end(), std::uint8_t{1});
+    std::fill(near_two_sided_.begin(), near_two_sided_.end(), std::uint8_t{1});
+    return;
+  }
+  const double ix_of = 1.0 / grid.cell_size_x(), iy_of = 1.0 / grid.cell_size_y();
+  // Cells of the points in [lo, hi], binned as CellGrid::bin bins them (floor is monotone).
+  const auto cells = [](double lo, double hi, double origin, double inv, int n) {
+    const int a = static_cast<int>(std::floor((lo - origin) * inv));
+    const int b = static_cast<int>(std::floor((hi - origin) * inv));
+    return std::array<int, 2>{std::clamp(a, 0, n - 1), std::clamp(b, 0, n - 1)};
+  };
+  const double margin = 1.001 * reach;  // the points within reach, and round-off
+#pragma omp parallel for schedule(static) if (static_cast <long>(ns) > 256)
+  for (std::size_t k = 0; k < ns; ++k) {
+    const kernels::GhostSegment& s = segs_[k];
+    const kernels::Vec2 ab = s.b - s.a;
+    // The orientation of line_of_sight.hpp's crosses(), and a margin far above its round-off.
+    const double tol =
+        1e-9 * std::sqrt(kernels::norm2(ab)) * (reach + std::sqrt(kernels::norm2(ab)));
+    const auto ci =
+        cells(std::min(s.a.x, s.b.x) - margin, std::max(s.a.x, s.b.x) + margin, g.x_min, ix_of, nx);
+    const auto cj =
+        cells(std::min(s.a.y, s.b.y) - margin, std::max(s.a.y, s.b.y) + margin, g.y_min, iy_of, ny);
+    bool pos = false, neg = false;
+    const auto look = [&](std::uint32_t lo, std::uint32_t hi) {
+      for (std::uint32_t i = lo; i < hi && !(pos && neg); ++i) {
+        const double o = kernels::cross(ab, kernels::Vec2{x[i], y[i]} - s.a);
+        pos = pos || o > -tol;
+        neg = neg || o < tol;
       }
-      if (seen) continue;
-      if (count == capacity) return -1;
-      kernels::GhostSegment s = segs_[k];
-      s.a = s.a + shift;
-      s.b = s.b + shift;
-      out[count++] = s;
+    };
+    for (int j = cj[0]; j <= cj[1] && !(pos && neg); ++j) {
+      for (int i = ci[0]; i <= ci[1] && !(pos && neg); ++i) {
+        const int c = j * nx + i;
+        look(grid.cell_begin(c), grid.cell_end(c));
+        look(grid.halo_begin(c), grid.halo_end(c));
+      }
+    }
+    two_sided_[k] = pos && neg ? 1 : 0;
+  }
+  std::fill(near_two_sided_.begin(), near_two_sided_.end(), std::uint8_t{0});
+  for (std::size_t k = 0; k < ns; ++k) {
+    if (two_sided_[k] == 0) continue;
+    const CellBox b = cell_box(grid, segs_[k]);
+    for (int j = std::max(b.j0 - 1, 0); j <= std::min(b.j1 + 1, ny - 1); ++j) {
+      for (int i = std::max(b.i0 - 1, 0); i <= std::min(b.i1 + 1, nx - 1); ++i) {
+        near_two_sided_[j * nx + i] = 1;
+      }
     }
   }
-  return count;
 }
 
 }  // namespace ghostfsi::boundary

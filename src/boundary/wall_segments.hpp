@@ -58,6 +58,25 @@ class WallSegments {
   // Returns -1 if there are more than `capacity`.
   int segments_around(const parallel::CellGrid& grid, int ix, int iy, kernels::GhostSegment* out,
                       int capacity) const;
+  // The same segments in the same order, as visit(k, shift) with k an index into segments()
+  // and shift its periodic shift; a visit returning false stops the walk (false returned).
+  template <class Visit>
+  bool visit_segments_around(const parallel::CellGrid& grid, int ix, int iy, Visit&& visit) const;
+
+  // Marks the segments that the line between two of the binned points (x, y: owned and halo)
+  // could cross, for the line-of-sight test of the pass about to run on those points. Such a
+  // line crosses a segment only between two points strictly on either side of its line
+  // (line_of_sight.hpp), and both lie within `reach` of the segment. So a segment with points
+  // within reach on one side only (a channel wall, seen from its fluid) cuts no pair, and
+  // leaving it out of the test changes no answer. A point within round-off of the line counts
+  // on both sides. With a periodic direction every segment is marked: images are not looked at.
+  // The marks are a cache of the points' positions, hence const: each pass marks before it
+  // asks.
+  void mark_two_sided(const parallel::CellGrid& grid, const double* x, const double* y,
+                      double reach) const;
+  [[nodiscard]] bool two_sided(int s) const { return two_sided_[s] != 0; }
+  // True when a marked segment lies in the 3 x 3 cells around `cell`.
+  [[nodiscard]] bool near_two_sided(int cell) const { return near_two_sided_[cell] != 0; }
 
  private:
   std::vector<kernels::GhostSegment> segs_;
@@ -85,6 +104,42 @@ class WallSegments {
   std::vector<int> fixed_around_, around_;  // entries in the 3 x 3 cells around each cell
   std::vector<std::uint8_t> near_;
   int max_around_ = 0;
+  mutable std::vector<std::uint8_t> two_sided_, near_two_sided_;  // from mark_two_sided
 };
+
+template <class Visit>
+bool WallSegments::visit_segments_around(const parallel::CellGrid& grid, int ix, int iy,
+                                         Visit&& visit) const {
+  parallel::CellGrid::ShiftedCell cells[9];
+  const int n = grid.neighbour_cells(ix, iy, cells);
+  int ci[9], cj[9];
+  for (int q = 0; q < n; ++q) {
+    ci[q] = cells[q].cell % grid.nx();
+    cj[q] = cells[q].cell / grid.nx();
+  }
+  for (int q = 0; q < n; ++q) {
+    const kernels::Vec2 shift{cells[q].shift_x, cells[q].shift_y};
+    const int cell = cells[q].cell;
+    // The fixed and the moving entries of the cell merged in increasing segment index.
+    std::uint32_t f = fixed_.start[cell], fe = fixed_.start[cell + 1];
+    std::uint32_t m = moving_.start[cell], me = moving_.start[cell + 1];
+    while (f < fe || m < me) {
+      const bool take_fixed = m == me || (f < fe && fixed_.items[f] < moving_.items[m]);
+      const std::uint32_t k = take_fixed ? fixed_.items[f++] : moving_.items[m++];
+      // A segment listed in several cells is taken from the first of them visited with the
+      // same periodic shift (the same copy): a test against its box, not against the list.
+      const CellBox& b = boxes_[k];
+      bool seen = false;
+      if (b.i0 != b.i1 || b.j0 != b.j1) {
+        for (int e = 0; e < q && !seen; ++e) {
+          seen = cells[e].shift_x == shift.x && cells[e].shift_y == shift.y && ci[e] >= b.i0 &&
+                 ci[e] <= b.i1 && cj[e] >= b.j0 && cj[e] <= b.j1;
+        }
+      }
+      if (!seen && !visit(k, shift)) return false;
+    }
+  }
+  return true;
+}
 
 }  // namespace ghostfsi::boundary

@@ -96,7 +96,7 @@ void correct_density(KernelKind kind, const parallel::CellGrid& grid, const Flui
     });
   };
   if (walls != nullptr) {
-    with(boundary::WallSight{walls, &grid, support_radius(kind, model.h)});
+    with(boundary::WallSight::make(walls, &grid, x, y, support_radius(kind, model.h)));
   } else {
     with(sph::NoSight{});
   }

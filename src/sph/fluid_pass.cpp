@@ -21,8 +21,9 @@ void compute_fluid_rates(KernelKind kind, const parallel::CellGrid& grid, const 
                          const PairInputs& in, const PairOutputs& out, double shift_scale,
                          FluidPassScratch& scratch, const boundary::WallSegments* walls) {
   if (walls != nullptr) {
-    run_fluid_pass(kind, grid, model, in, out, shift_scale, scratch,
-                   boundary::WallSight{walls, &grid, support_radius(kind, model.h)});
+    run_fluid_pass(
+        kind, grid, model, in, out, shift_scale, scratch,
+        boundary::WallSight::make(walls, &grid, in.x, in.y, support_radius(kind, model.h)));
   } else {
     run_fluid_pass(kind, grid, model, in, out, shift_scale, scratch, NoSight{});
   }

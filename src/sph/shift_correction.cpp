@@ -11,8 +11,9 @@ void compute_shift_velocity_correction(KernelKind kind, double h, const parallel
                                        const boundary::WallSegments* walls) {
   with_kernel(kind, h, [&](const auto& k) {
     if (walls != nullptr) {
-      shift_velocity_correction(k, grid, in, shift_x, shift_y, out,
-                                boundary::WallSight{walls, &grid, support_radius(kind, h)});
+      shift_velocity_correction(
+          k, grid, in, shift_x, shift_y, out,
+          boundary::WallSight::make(walls, &grid, in.x, in.y, support_radius(kind, h)));
     } else {
       shift_velocity_correction(k, grid, in, shift_x, shift_y, out, NoSight{});
     }

@@ -191,9 +191,10 @@ inline GhostResult make_ghosts(Vec2 xi, double R, double a_cr, const CandidateLi
   straight_runs(pieces, cands, runs);
   RootList roots;
   RunSegments members;
+  DirectionMemo memo;
   for (const PieceRun& r : runs) {
     const VisiblePiece& p = r.piece;
-    fundamental_shapes(p, xi, R, roots);
+    fundamental_shapes(p, xi, R, roots, memo);
     if (r.count == 1) {
       const SegmentFrame frame = frame_of(cands[p.segment]);
       auto emit = [&](const Subarea& s) {

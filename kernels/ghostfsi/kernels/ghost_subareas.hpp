@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "ghostfsi/kernels/ghost_geometry.hpp"
 #include "ghostfsi/kernels/ghost_visibility.hpp"
@@ -34,12 +35,15 @@ enum class ShapeKind : std::uint8_t { triangle, arch };
 // particle's support circle from angle theta1 over the opening phi, whose chord ends
 // Q1 = x_i + R e(theta1), Q2 = x_i + R e(theta1 + phi) are kept in a and b so that a split
 // computes only its middle point. area is kept because the arch's closed forms are more
-// accurate than re-deriving it from vertices.
+// accurate than re-deriving it from vertices. An arch has no third vertex; c.x holds its
+// sin(phi / 2) instead (sin_half()), which its split and its centroid both need and its
+// parent's split already took.
 struct Subarea {
   ShapeKind kind;
   Vec2 a, b, c;
   double theta1, phi;
   double area;
+  [[nodiscard]] double sin_half() const { return c.x; }
 };
 
 inline constexpr int kSubdivisionStack = 64;
@@ -96,18 +100,23 @@ inline double arch_area(double R, double phi) {
 }
 
 // Chord triangle Q1 Qm Q2 of an arch of opening phi: R^2/2 (2 sin(phi/2) - sin phi),
-// written without cancellation as R^2 sin(phi/2) 2 sin^2(phi/4).
+// written without cancellation as R^2 sin(phi/2) 2 sin^2(phi/4), given both sines.
+inline double chord_triangle_area(double R, double sin_half, double sin_quarter) {
+  return R * R * sin_half * 2.0 * sin_quarter * sin_quarter;
+}
 inline double chord_triangle_area(double R, double phi) {
-  const double s4 = std::sin(0.25 * phi);
-  return R * R * std::sin(0.5 * phi) * 2.0 * s4 * s4;
+  return chord_triangle_area(R, std::sin(0.5 * phi), std::sin(0.25 * phi));
 }
 
 inline Subarea make_triangle(Vec2 a, Vec2 b, Vec2 c) {
   return {ShapeKind::triangle, a, b, c, 0.0, 0.0, triangle_area(a, b, c)};
 }
 
+inline Subarea make_arch(double R, double theta1, double phi, Vec2 q1, Vec2 q2, double sin_half) {
+  return {ShapeKind::arch, q1, q2, {sin_half, 0.0}, theta1, phi, arch_area(R, phi)};
+}
 inline Subarea make_arch(double R, double theta1, double phi, Vec2 q1, Vec2 q2) {
-  return {ShapeKind::arch, q1, q2, {0.0, 0.0}, theta1, phi, arch_area(R, phi)};
+  return make_arch(R, theta1, phi, q1, q2, std::sin(0.5 * phi));
 }
 
 inline Subarea make_arch(Vec2 xi, double R, double theta1, double phi) {
@@ -121,30 +130,51 @@ inline Vec2 triangle_centroid(Vec2 a, Vec2 b, Vec2 c) {
 
 // Distance of the circular segment's centroid from the circle centre,
 // 4 R sin^3(phi/2) / (3 (phi - sin phi)); tends to R as phi -> 0.
-inline double arch_centroid_distance(double R, double phi) {
-  const double s = std::sin(0.5 * phi);
+inline double arch_centroid_distance(double R, double phi, double sin_half) {
+  const double s = sin_half;
   return 4.0 * R * s * s * s / (3.0 * phi_minus_sin(phi));
+}
+inline double arch_centroid_distance(double R, double phi) {
+  return arch_centroid_distance(R, phi, std::sin(0.5 * phi));
 }
 
 // (21): on the bisector of the arch.
+inline Vec2 arch_centroid(Vec2 xi, double R, double theta1, double phi, double sin_half) {
+  return xi + arch_centroid_distance(R, phi, sin_half) * unit_at(theta1 + 0.5 * phi);
+}
 inline Vec2 arch_centroid(Vec2 xi, double R, double theta1, double phi) {
-  return xi + arch_centroid_distance(R, phi) * unit_at(theta1 + 0.5 * phi);
+  return arch_centroid(xi, R, theta1, phi, std::sin(0.5 * phi));
 }
 
 inline Vec2 shape_centroid(const Subarea& s, Vec2 xi, double R) {
   return s.kind == ShapeKind::triangle ? triangle_centroid(s.a, s.b, s.c)
-                                       : arch_centroid(xi, R, s.theta1, s.phi);
+                                       : arch_centroid(xi, R, s.theta1, s.phi, s.sin_half());
 }
 
 // The piece's subarea as fundamental shapes: the triangles of the quadrilateral P1 P2 Q2 Q1
 // (cut along its shorter diagonal; the one with its P on the circle is empty and left out)
 // and the arch. The quadrilateral is convex (it is triangle x_i Q1 Q2 minus x_i P1 P2), so
 // either diagonal cuts it into two triangles inside it, and the diagonals cross inside it.
-inline void fundamental_shapes(const VisiblePiece& p, Vec2 xi, double R, RootList& out) {
+// The last direction asked for, kept: consecutive pieces meet at one angle, so the second
+// end of a piece is the first of the next, and its sine and cosine are not taken twice.
+struct DirectionMemo {
+  double theta = std::numeric_limits<double>::quiet_NaN();
+  Vec2 e{0.0, 0.0};
+  Vec2 at(double t) {
+    if (t != theta) {
+      theta = t;
+      e = unit_at(t);
+    }
+    return e;
+  }
+};
+
+inline void fundamental_shapes(const VisiblePiece& p, Vec2 xi, double R, RootList& out,
+                               DirectionMemo& memo) {
   out.clear();
   const double phi = p.theta2 - p.theta1;
-  const Vec2 q1 = xi + R * unit_at(p.theta1);
-  const Vec2 q2 = xi + R * unit_at(p.theta2);
+  const Vec2 q1 = xi + R * memo.at(p.theta1);
+  const Vec2 q2 = xi + R * memo.at(p.theta2);
   const Vec2 p1 = p.p1_on_circle ? q1 : p.p1;
   const Vec2 p2 = p.p2_on_circle ? q2 : p.p2;
   // The quadrilateral P1 P2 Q2 Q1 is cut along its shorter diagonal: a rule that does not
@@ -231,13 +261,21 @@ inline constexpr int kPrevEdge[3] = {2, 0, 1};
 }
 
 // Fig. 4(b): two arches of half the opening and the chord triangle Q1 Qm Q2 between them.
+// sin(phi/4) is the children's sin of their half opening (0.25 phi = 0.5 (0.5 phi) exactly).
 inline void split_arch(const Subarea& s, Vec2 xi, double R, Subarea& a1, Subarea& a2, Subarea& t) {
   const double half = 0.5 * s.phi;
   const double theta_m = s.theta1 + half;
   const Vec2 qm = xi + R * unit_at(theta_m);
-  a1 = make_arch(R, s.theta1, half, s.a, qm);
-  a2 = make_arch(R, theta_m, half, qm, s.b);
-  t = {ShapeKind::triangle, s.a, qm, s.b, 0.0, 0.0, chord_triangle_area(R, s.phi)};
+  const double sin_quarter = std::sin(0.25 * s.phi);
+  a1 = make_arch(R, s.theta1, half, s.a, qm, sin_quarter);
+  a2 = make_arch(R, theta_m, half, qm, s.b, sin_quarter);
+  t = {ShapeKind::triangle,
+       s.a,
+       qm,
+       s.b,
+       0.0,
+       0.0,
+       chord_triangle_area(R, s.sin_half(), sin_quarter)};
 }
 
 // Splits the roots until every shape is at most a_cr and hands each final shape to

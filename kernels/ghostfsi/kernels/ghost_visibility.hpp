@@ -173,13 +173,25 @@ inline GhostStatus visible_pieces(const CandidateList& cands, Vec2 xi, double R,
     const double lo = breaks[b], hi = breaks[b + 1];
     if (!(hi > lo)) continue;
     const double mid = 0.5 * (lo + hi);
-    const Vec2 e = unit_at(mid);
+    // The ray is drawn only when a second candidate lies across it: along a straight wall one
+    // does nearly everywhere, and its sine and cosine were most of this loop.
+    Vec2 e{0.0, 0.0};
+    bool drawn = false;
     int nearest = -1;
     double s_min = 0.0;
     for (int k = 0; k < n; ++k) {
       if (!inside[k] || !interval_contains(iv[k], mid)) continue;
+      if (nearest < 0) {
+        nearest = k;
+        continue;
+      }
+      if (!drawn) {
+        e = unit_at(mid);
+        s_min = ray_distance(cands[nearest], xi, e);
+        drawn = true;
+      }
       const double s = ray_distance(cands[k], xi, e);
-      if (nearest < 0 || s < s_min) nearest = k, s_min = s;
+      if (s < s_min) nearest = k, s_min = s;
     }
     if (nearest < 0) continue;  // open direction: fluid out to the circle
     if (!out.empty()) {

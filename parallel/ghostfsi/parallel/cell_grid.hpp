@@ -2,6 +2,7 @@
 // counting sort, with optional periodic wrap in x and/or y.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -53,8 +54,16 @@ class CellGrid {
   [[nodiscard]] const GridSpec& spec() const { return spec_; }
   [[nodiscard]] std::size_t first_outside() const { return first_outside_; }
 
-  [[nodiscard]] int cell_x(double x) const;
-  [[nodiscard]] int cell_y(double y) const;
+  // Inline: the wall passes ask for every particle near a wall.
+  [[nodiscard]] int cell_x(double x) const {
+    const int i = static_cast<int>(std::floor((x - spec_.x_min) * inv_cx_));
+    // Round-off can put x = x_max into cell nx; that point belongs to the last cell.
+    return i == nx_ && x <= spec_.x_max ? nx_ - 1 : i;
+  }
+  [[nodiscard]] int cell_y(double y) const {
+    const int j = static_cast<int>(std::floor((y - spec_.y_min) * inv_cy_));
+    return j == ny_ && y <= spec_.y_max ? ny_ - 1 : j;
+  }
   // The cell's owned points.
   [[nodiscard]] std::uint32_t cell_begin(int c) const { return start_[c]; }
   [[nodiscard]] std::uint32_t cell_end(int c) const { return start_[c + 1]; }
