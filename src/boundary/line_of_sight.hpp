@@ -37,9 +37,10 @@ struct WallSight {
   const parallel::CellGrid* grid;
   double reach;  // the support radius: no pair is longer
 
+  // slack: how far the points may have moved since the grid binned them (mark_two_sided).
   static WallSight make(const WallSegments* walls, const parallel::CellGrid* grid, const double* x,
-                        const double* y, double reach) {
-    walls->mark_two_sided(*grid, x, y, reach);
+                        const double* y, double reach, double slack = 0.0) {
+    walls->mark_two_sided(*grid, x, y, reach, slack);
     return {walls, grid, reach};
   }
 

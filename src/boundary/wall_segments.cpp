@@ -148,7 +148,7 @@ int WallSegments::segments_around(const parallel::CellGrid& grid, int ix, int iy
 }
 
 void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* x, const double* y,
-                                  double reach) const {
+                                  double reach, double slack) const {
   const int nx = grid.nx(), ny = grid.ny();
   const std::size_t ns = segs_.size();
   two_sided_.resize(ns);
@@ -166,7 +166,7 @@ void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* 
     const int b = static_cast<int>(std::floor((hi - origin) * inv));
     return std::array<int, 2>{std::clamp(a, 0, n - 1), std::clamp(b, 0, n - 1)};
   };
-  const double margin = 1.001 * reach;  // the points within reach, and round-off
+  const double margin = 1.001 * reach + slack;  // the points within reach, and round-off
 #pragma omp parallel for schedule(static) if (static_cast <long>(ns) > 256)
   for (std::size_t k = 0; k < ns; ++k) {
     const kernels::GhostSegment& s = segs_[k];

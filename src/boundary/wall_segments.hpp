@@ -70,10 +70,12 @@ class WallSegments {
   // within reach on one side only (a channel wall, seen from its fluid) cuts no pair, and
   // leaving it out of the test changes no answer. A point within round-off of the line counts
   // on both sides. With a periodic direction every segment is marked: images are not looked at.
+  // The points are found through their cells, so points that moved since the grid binned them
+  // need `slack`, a bound on how far (the density correction runs after the drift: one cell).
   // The marks are a cache of the points' positions, hence const: each pass marks before it
   // asks.
   void mark_two_sided(const parallel::CellGrid& grid, const double* x, const double* y,
-                      double reach) const;
+                      double reach, double slack = 0.0) const;
   [[nodiscard]] bool two_sided(int s) const { return two_sided_[s] != 0; }
   // True when a marked segment lies in the 3 x 3 cells around `cell`.
   [[nodiscard]] bool near_two_sided(int cell) const { return near_two_sided_[cell] != 0; }

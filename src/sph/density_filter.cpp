@@ -1,5 +1,6 @@
 #include "sph/density_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -96,7 +97,9 @@ void correct_density(KernelKind kind, const parallel::CellGrid& grid, const Flui
     });
   };
   if (walls != nullptr) {
-    with(boundary::WallSight::make(walls, &grid, x, y, support_radius(kind, model.h)));
+    // The grid was binned before the step's drift, which moves a particle far less than a cell.
+    const double slack = std::max(grid.cell_size_x(), grid.cell_size_y());
+    with(boundary::WallSight::make(walls, &grid, x, y, support_radius(kind, model.h), slack));
   } else {
     with(sph::NoSight{});
   }
