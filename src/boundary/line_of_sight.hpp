@@ -53,7 +53,7 @@ struct WallSight {
     near.n = 0;
     const int ix = grid->cell_x(x), iy = grid->cell_y(y);
     const int cell = iy * grid->nx() + ix;
-    if (!walls->near_wall(cell)) return true;
+    if (!walls->near_wall(cell) || !walls->near_two_sided(cell)) return true;
     const int m = walls->segments_around(*grid, ix, iy, near.segs, kCapacity);
     if (m < 0) return false;
     // A pair i-j with |x_j - x_i| < reach can only cross a segment that comes within reach of
@@ -61,6 +61,7 @@ struct WallSight {
     const kernels::Vec2 xi{x, y};
     const double r2 = reach * reach;
     for (int k = 0; k < m; ++k) {
+      if (!walls->two_sided(near.segs[k].id)) continue;
       const double d = kernels::distance_to_segment(near.segs[k], xi);
       if (d * d < r2) near.segs[near.n++] = near.segs[k];
     }
