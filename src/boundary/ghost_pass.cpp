@@ -119,12 +119,15 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
         // and the pressure term's weights (none: the paper's term).
         double d1_of[kernels::kMaxCandidates];
         bool no_slip[kernels::kMaxCandidates];
+        // The wall's acceleration, where it is not zero: subtracting a zero changes no bit.
+        bool accelerating[kernels::kMaxCandidates];
         detail::PressureWeights weights[kernels::kMaxCandidates];
         double residual[kernels::kMaxCandidates];  // calibrated: r(d1) of the uniform part
         double seg_mg[kernels::kMaxCandidates];    // calibrated: sum m_k grad W . n of its ghosts
         for (int s = 0; s < cands.size(); ++s) {
           seg_w[s] = 0.0;
           no_slip[s] = walls.slip(cands[s].id) == Slip::no_slip;
+          accelerating[s] = wall_acceleration && walls.accelerates(cands[s].id);
           if (no_slip[s] || set.calibrated_pressure)
             d1_of[s] = kernels::signed_distance_to_line(cands[s], xi);
           weights[s] = detail::kPaperPressure;
@@ -144,7 +147,7 @@ void ghost_pass_with(const Kernel& kernel, const parallel::CellGrid& grid,
           if (r2 >= R * R || r2 == 0.0) continue;
           const kernels::GhostSegment& seg = cands[g.segment];
           double gx = model.gx, gy = model.gy;
-          if (wall_acceleration) {
+          if (accelerating[g.segment]) {
             const kernels::Vec2 aw = walls.acceleration_at(seg.id, g.t_foot);
             gx -= aw.x;
             gy -= aw.y;

@@ -42,6 +42,11 @@ class WallSegments {
     return {(1.0 - t) * a[0] + t * a[2], (1.0 - t) * a[1] + t * a[3]};
   }
   [[nodiscard]] bool accelerates() const { return accelerates_; }
+  // Whether segment s's nodes accelerate at all (most walls are fixed).
+  [[nodiscard]] bool accelerates(int s) const {
+    const auto& a = accel_[s];
+    return a[0] != 0.0 || a[1] != 0.0 || a[2] != 0.0 || a[3] != 0.0;
+  }
   // True when a segment lies in the 3 x 3 cells around `cell`: only those particles pay.
   [[nodiscard]] bool near_wall(int cell) const { return near_[cell] != 0; }
   // The most segment entries in the 3 x 3 cells around any cell (an upper bound on what
