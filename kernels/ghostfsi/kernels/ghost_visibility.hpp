@@ -173,8 +173,8 @@ inline GhostStatus visible_pieces(const CandidateList& cands, Vec2 xi, double R,
     const double lo = breaks[b], hi = breaks[b + 1];
     if (!(hi > lo)) continue;
     const double mid = 0.5 * (lo + hi);
-    // The ray is drawn only when a second candidate lies across it: along a straight wall one
-    // does nearly everywhere, and its sine and cosine were most of this loop.
+    // The ray is drawn only when a second candidate lies across it. Along a straight wall most
+    // rays cross one candidate only, and their sines and cosines were most of this loop.
     Vec2 e{0.0, 0.0};
     bool drawn = false;
     int nearest = -1;
