@@ -1,7 +1,6 @@
 #include "boundary/wall_segments.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace ghostfsi::boundary {
@@ -159,13 +158,6 @@ void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* 
     std::fill(near_two_sided_.begin(), near_two_sided_.end(), std::uint8_t{1});
     return;
   }
-  const double ix_of = 1.0 / grid.cell_size_x(), iy_of = 1.0 / grid.cell_size_y();
-  // Cells of the points in [lo, hi], binned as CellGrid::bin bins them (floor is monotone).
-  const auto cells = [](double lo, double hi, double origin, double inv, int n) {
-    const int a = static_cast<int>(std::floor((lo - origin) * inv));
-    const int b = static_cast<int>(std::floor((hi - origin) * inv));
-    return std::array<int, 2>{std::clamp(a, 0, n - 1), std::clamp(b, 0, n - 1)};
-  };
   const double margin = 1.001 * reach + slack;  // the points within reach, and round-off
 #pragma omp parallel for schedule(static) if (static_cast <long>(ns) > 256)
   for (std::size_t k = 0; k < ns; ++k) {
@@ -174,10 +166,11 @@ void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* 
     // The orientation of line_of_sight.hpp's crosses(), and a margin far above its round-off.
     const double tol =
         1e-9 * std::sqrt(kernels::norm2(ab)) * (reach + std::sqrt(kernels::norm2(ab)));
-    const auto ci =
-        cells(std::min(s.a.x, s.b.x) - margin, std::max(s.a.x, s.b.x) + margin, g.x_min, ix_of, nx);
-    const auto cj =
-        cells(std::min(s.a.y, s.b.y) - margin, std::max(s.a.y, s.b.y) + margin, g.y_min, iy_of, ny);
+    // The cells of the points within the margin, as CellGrid::bin put them (floor is monotone).
+    const int i0 = std::clamp(grid.cell_x(std::min(s.a.x, s.b.x) - margin), 0, nx - 1);
+    const int i1 = std::clamp(grid.cell_x(std::max(s.a.x, s.b.x) + margin), 0, nx - 1);
+    const int j0 = std::clamp(grid.cell_y(std::min(s.a.y, s.b.y) - margin), 0, ny - 1);
+    const int j1 = std::clamp(grid.cell_y(std::max(s.a.y, s.b.y) + margin), 0, ny - 1);
     bool pos = false, neg = false;
     const auto look = [&](std::uint32_t lo, std::uint32_t hi) {
       for (std::uint32_t i = lo; i < hi && !(pos && neg); ++i) {
@@ -186,8 +179,8 @@ void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* 
         neg = neg || o < tol;
       }
     };
-    for (int j = cj[0]; j <= cj[1] && !(pos && neg); ++j) {
-      for (int i = ci[0]; i <= ci[1] && !(pos && neg); ++i) {
+    for (int j = j0; j <= j1 && !(pos && neg); ++j) {
+      for (int i = i0; i <= i1 && !(pos && neg); ++i) {
         const int c = j * nx + i;
         look(grid.cell_begin(c), grid.cell_end(c));
         look(grid.halo_begin(c), grid.halo_end(c));
