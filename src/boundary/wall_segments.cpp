@@ -164,8 +164,8 @@ void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* 
     const kernels::GhostSegment& s = segs_[k];
     const kernels::Vec2 ab = s.b - s.a;
     // The orientation of line_of_sight.hpp's crosses(), and a margin far above its round-off.
-    const double tol =
-        1e-9 * std::sqrt(kernels::norm2(ab)) * (reach + std::sqrt(kernels::norm2(ab)));
+    const double len = kernels::norm(ab);
+    const double tol = 1e-9 * len * (reach + len);
     // The cells of the points within the margin, as CellGrid::bin put them (floor is monotone).
     const int i0 = std::clamp(grid.cell_x(std::min(s.a.x, s.b.x) - margin), 0, nx - 1);
     const int i1 = std::clamp(grid.cell_x(std::max(s.a.x, s.b.x) + margin), 0, nx - 1);
@@ -191,7 +191,8 @@ void WallSegments::mark_two_sided(const parallel::CellGrid& grid, const double* 
   std::fill(near_two_sided_.begin(), near_two_sided_.end(), std::uint8_t{0});
   for (std::size_t k = 0; k < ns; ++k) {
     if (two_sided_[k] == 0) continue;
-    const CellBox b = cell_box(grid, segs_[k]);
+    // The cells whose segments_around lists k: those within one of the box it is binned in.
+    const CellBox& b = boxes_[k];
     for (int j = std::max(b.j0 - 1, 0); j <= std::min(b.j1 + 1, ny - 1); ++j) {
       for (int i = std::max(b.i0 - 1, 0); i <= std::min(b.i1 + 1, nx - 1); ++i) {
         near_two_sided_[j * nx + i] = 1;
